@@ -1,0 +1,9 @@
+# The `tetfront` command: subcommands over the libraries.
+add_executable(tetfront
+  main.cpp
+  cmd_selftest.cpp
+  cmd_predicates.cpp
+)
+target_include_directories(tetfront PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tetfront PRIVATE tetfront_kernel tetfront_kernel_check Boost::program_options)
+target_compile_options(tetfront PRIVATE -Wall -Wextra)

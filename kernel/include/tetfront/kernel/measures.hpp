@@ -1,0 +1,27 @@
+// Tetrahedron measures: volume, the paper's quality q_T, dihedral angles, radius ratio.
+// Floating point: these measure, they do not decide (decisions use the predicates).
+#pragma once
+
+#include <array>
+
+#include "tetfront/kernel/types.hpp"
+
+namespace tetfront {
+
+/// Signed volume det[b-a, c-a, d-a] / 6: positive for a positively oriented tetrahedron.
+double signed_volume(const Point3& a, const Point3& b, const Point3& c, const Point3& d);
+
+/// The paper's quality q_T = 36 sqrt(2) V / sum_{i<j} l_ij^3, with V the signed volume:
+/// 1 for the regular tetrahedron, 0 for a flat one, negative for an inverted one.
+double quality(const Point3& a, const Point3& b, const Point3& c, const Point3& d);
+
+/// The six interior dihedral angles in radians, at the edges ab, ac, ad, bc, bd, cd.
+/// A degenerate tetrahedron gives angles of 0 or pi at its flat edges.
+std::array<double, 6> dihedral_angles(const Point3& a, const Point3& b, const Point3& c,
+                                      const Point3& d);
+
+/// 3 r_in / r_circ: 1 for the regular tetrahedron, 0 for a degenerate one; negative when
+/// inverted (the sign of the volume).
+double radius_ratio(const Point3& a, const Point3& b, const Point3& c, const Point3& d);
+
+}  // namespace tetfront
