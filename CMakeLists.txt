@@ -39,6 +39,7 @@ enable_testing()
 include(GoogleTest)
 
 add_subdirectory(kernel)
+add_subdirectory(algorithms)
 add_subdirectory(experiments)
 add_subdirectory(tests)
 add_subdirectory(benchmarks)

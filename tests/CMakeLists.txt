@@ -9,3 +9,16 @@ target_include_directories(kernel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${GM
 target_link_libraries(kernel_tests PRIVATE tetfront_kernel tetfront_kernel_check CGAL::CGAL GTest::gtest_main
                       ${GMPXX_LIB} ${MPFR_LIB} ${GMP_LIB})
 gtest_discover_tests(kernel_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900)
+
+add_executable(mesh_tests
+  mesh/test_io.cpp
+  mesh/test_surface_check.cpp
+  mesh/test_certificate.cpp
+)
+target_include_directories(mesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mesh_tests PRIVATE tetfront_mesh tetfront_kernel CGAL::CGAL GTest::gtest_main)
+target_compile_definitions(mesh_tests PRIVATE TETFRONT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(mesh_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900)
+
+# File-format tests that need outside programs (meshio, gmsh) and the fuzz target.
+include(mesh/io_tests.cmake OPTIONAL)

@@ -1,0 +1,2 @@
+# One library target per folder, in dependency order.
+add_subdirectory(mesh)
