@@ -10,6 +10,10 @@ namespace tetfront::cli {
 using Args = std::vector<std::string>;
 
 int selftest(const Args& args);
+int info(const Args& args);
+int check(const Args& args);
+int mesh(const Args& args);
+int run(const Args& args);
 int predicates(const Args& args);
 
 }  // namespace tetfront::cli

@@ -16,9 +16,21 @@ add_executable(mesh_tests
   mesh/test_certificate.cpp
 )
 target_include_directories(mesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mesh_tests PRIVATE tetfront_mesh tetfront_kernel CGAL::CGAL GTest::gtest_main)
+target_link_libraries(mesh_tests PRIVATE tetfront_mesh tetfront_surface tetfront_kernel CGAL::CGAL GTest::gtest_main)
 target_compile_definitions(mesh_tests PRIVATE TETFRONT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(mesh_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900)
 
 # File-format tests that need outside programs (meshio, gmsh) and the fuzz target.
 include(mesh/io_tests.cmake OPTIONAL)
+add_subdirectory(volume)
+
+add_executable(pipeline_tests pipeline/test_experiment.cpp)
+target_link_libraries(pipeline_tests PRIVATE tetfront_pipeline GTest::gtest_main)
+gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900)
+
+# The command line, end to end.
+add_test(NAME cli.run_smoke
+         COMMAND tetfront run ${PROJECT_SOURCE_DIR}/experiments/configs/smoke.toml --quiet
+                 --out ${CMAKE_BINARY_DIR}/test-results/smoke)
+add_test(NAME cli.unknown_command COMMAND tetfront frobnicate)
+set_tests_properties(cli.unknown_command PROPERTIES WILL_FAIL TRUE)

@@ -7,6 +7,7 @@ add_library(tetfront_mesh
   src/io_write.cpp
   src/surface_check.cpp
   src/certificate.cpp
+  src/atomic_file.cpp
 )
 add_library(tetfront::mesh ALIAS tetfront_mesh)
 target_include_directories(tetfront_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,1 +1,145 @@
-// placeholder
+// The certificate accepts valid meshes and rejects each kind of broken one.
+
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "support/meshes.hpp"
+#include "tetfront/mesh/certificate.hpp"
+#include "tetfront/surface/builtin.hpp"
+
+namespace tetfront {
+namespace {
+
+TEST(Certificate, KuhnCubeIsValid) {
+  for (int n : {1, 2, 5}) {
+    const TetMesh m = test::kuhn_cube(n);
+    const TriangleSoup box = make_box(n);
+    const Certificate c = certify(m, box);
+    EXPECT_TRUE(c.valid) << (c.problems.empty() ? "" : c.problems.front());
+    EXPECT_NEAR(c.volume, 1.0, 1e-14);
+    EXPECT_NEAR(c.enclosed_volume, 1.0, 1e-14);
+    EXPECT_EQ(m.tets.size(), std::size_t(6 * n * n * n));
+  }
+}
+
+TEST(Certificate, BoundaryOfTheKuhnCubeIsTheBox) {
+  const TetMesh m = test::kuhn_cube(3);
+  const TriangleSoup b = boundary_of(m);
+  EXPECT_EQ(b.triangles.size(), make_box(3).triangles.size());
+  EXPECT_NEAR(enclosed_volume(b), 1.0, 1e-14);
+}
+
+TEST(Certificate, RejectsAnInvertedTet) {
+  TetMesh m = test::kuhn_cube(2);
+  std::swap(m.tets[7][0], m.tets[7][1]);
+  const Certificate c = certify(m, make_box(2));
+  EXPECT_FALSE(c.valid);
+  EXPECT_EQ(c.inverted, 1u);
+  EXPECT_GT(c.same_side_faces + c.extra_boundary, 0u);
+}
+
+TEST(Certificate, RejectsAMissingTet) {
+  TetMesh m = test::kuhn_cube(2);
+  m.tets.erase(m.tets.begin() + 20);
+  m.region.pop_back();
+  const Certificate c = certify(m, make_box(2));
+  EXPECT_FALSE(c.valid);
+  EXPECT_GT(c.extra_boundary + c.missing_boundary, 0u);
+  EXPECT_GT(c.volume_error, 1e-3);
+}
+
+TEST(Certificate, RejectsAMovedBoundaryVertex) {
+  TetMesh m = test::kuhn_cube(2);
+  // Vertex (0, 0.5, 0.5) lies on the face x = 0; move it by one ulp along x: still a valid
+  // tetrahedralization of a slightly different solid, but not of the given surface.
+  for (Point3& p : m.points)
+    if (p == Point3{0, 0.5, 0.5}) p.x = std::nextafter(0.0, 1.0);
+  const Certificate c = certify(m, make_box(2));
+  EXPECT_FALSE(c.valid);
+  EXPECT_EQ(c.unmatched_vertices, 1u);
+}
+
+TEST(Certificate, RejectsAnOverlappingTet) {
+  TetMesh m = test::kuhn_cube(2);
+  m.tets.push_back(m.tets[3]);  // the same tet twice
+  m.region.push_back(1);
+  const Certificate c = certify(m, make_box(2));
+  EXPECT_FALSE(c.valid);
+  EXPECT_GT(c.same_side_faces, 0u);
+}
+
+TEST(Certificate, PartialMeshWithItsFront) {
+  const TetMesh full = test::kuhn_cube(3);
+  TetMesh done;
+  done.points = full.points;
+  TetMesh rest = done;
+  for (std::size_t t = 0; t < full.tets.size(); ++t) {
+    const Point3& p = full.point(full.tets[t][0]);
+    (p.x + p.y + p.z < 1.5 ? done : rest).tets.push_back(full.tets[t]);
+  }
+  const Front front = boundary_of(rest);  // outward of the unmeshed part
+  const TriangleSoup box = make_box(3);
+  const Certificate c = certify_partial(done, front, box);
+  EXPECT_TRUE(c.valid) << (c.problems.empty() ? "" : c.problems.front());
+  EXPECT_NEAR(c.volume + c.front_volume, 1.0, 1e-14);
+  EXPECT_GT(c.front_volume, 0.1);
+
+  // Without the front it is not a mesh of the box; with a front that lost a face it is not closed.
+  EXPECT_FALSE(certify(done, box).valid);
+  Front broken = front;
+  broken.triangles.pop_back();
+  const Certificate d = certify_partial(done, broken, box);
+  EXPECT_FALSE(d.valid);
+  EXPECT_GT(d.open_front_edges, 0u);
+  // The empty mesh with the whole surface as its front is a valid start.
+  TetMesh none;
+  EXPECT_TRUE(certify_partial(none, box, box).valid);
+}
+
+TEST(Certificate, ListedBoundaryLabels) {
+  TetMesh m = test::kuhn_cube(1);
+  const TriangleSoup box = make_box(1);
+  m.boundary = box.triangles;  // same vertex ids? map by coordinates below
+  for (auto& t : m.boundary)
+    for (auto& v : t.v) {
+      const Point3 p = box.point(v);
+      v = VertexId(int(std::lround(p.x) * 4 + std::lround(p.y) * 2 + std::lround(p.z)));
+    }
+  EXPECT_TRUE(certify(m, box).valid);
+  m.boundary[0].label = 99;
+  const Certificate c = certify(m, box);
+  EXPECT_FALSE(c.valid);
+  EXPECT_EQ(c.label_mismatches, 1u);
+}
+
+TEST(QualityReport, KuhnTetrahedra) {
+  const QualityReport r = quality_report(test::kuhn_cube(2));
+  // Kuhn tet edges 1, 1, 1, sqrt2, sqrt2, sqrt3 (scaled): q = 6 sqrt2 / (3 + 4 sqrt2 + 3 sqrt3).
+  const double q = 6 * std::sqrt(2.0) / (3 + 4 * std::sqrt(2.0) + 3 * std::sqrt(3.0));
+  EXPECT_EQ(r.n_tets, 48u);
+  EXPECT_EQ(r.n_vertices, 27u);
+  EXPECT_NEAR(r.q_min, q, 1e-14);
+  EXPECT_NEAR(r.q_mean, q, 1e-14);
+  EXPECT_EQ(r.above[0], 48u);
+  EXPECT_NEAR(r.min_dihedral_deg, 45, 1e-9);
+  EXPECT_NEAR(r.max_dihedral_deg, 90, 1e-9);
+}
+
+TEST(BuiltinSurfaces, BoxAndSphereAreClosedAndOutward) {
+  const TriangleSoup box = make_box(4);
+  EXPECT_EQ(box.triangles.size(), 12u * 16u);
+  EXPECT_EQ(box.points.size(), 6u * 16u + 2);  // V = F/2 + 2
+  EXPECT_NEAR(enclosed_volume(box), 1.0, 1e-14);
+  const TriangleSoup s = make_icosphere(3);
+  EXPECT_EQ(s.triangles.size(), 20u * 64u);
+  EXPECT_EQ(s.points.size(), 10u * 64u + 2);
+  const double v = enclosed_volume(s);
+  EXPECT_GT(v, 4.0);  // below 4 pi / 3 = 4.19, the inscribed polyhedron
+  EXPECT_LT(v, 4 * std::numbers::pi / 3);
+  EXPECT_THROW(make_box(0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tetfront

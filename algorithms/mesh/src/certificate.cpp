@@ -1,1 +1,327 @@
-// placeholder
+#include "tetfront/mesh/certificate.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <unordered_map>
+
+#include "tetfront/kernel/measures.hpp"
+#include "tetfront/kernel/predicates.hpp"
+
+namespace tetfront {
+namespace {
+
+constexpr std::size_t kMaxProblemsPerKind = 10;
+constexpr double kVolumeTolerance = 1e-12;
+
+/// Neumaier's compensated sum.
+struct Sum {
+  double s = 0, c = 0;
+  void add(double x) {
+    const double t = s + x;
+    c += std::fabs(s) >= std::fabs(x) ? (s - t) + x : (x - t) + s;
+    s = t;
+  }
+  double value() const { return s + c; }
+};
+
+struct PointBits {
+  std::uint64_t x, y, z;
+  friend bool operator==(const PointBits&, const PointBits&) = default;
+};
+struct PointBitsHash {
+  std::size_t operator()(const PointBits& p) const noexcept {
+    std::uint64_t h = p.x * 0x9E3779B97F4A7C15ull;
+    h ^= p.y + 0x7F4A7C159E3779B9ull + (h << 6) + (h >> 2);
+    h ^= p.z + 0x94D049BB133111EBull + (h << 6) + (h >> 2);
+    return static_cast<std::size_t>(h);
+  }
+};
+PointBits bits(const Point3& p) {
+  // +0.0 and -0.0 are the same point.
+  auto b = [](double v) { return std::bit_cast<std::uint64_t>(v == 0 ? 0.0 : v); };
+  return {b(p.x), b(p.y), b(p.z)};
+}
+
+/// One index space for the vertices of several meshes, by exact coordinates.
+class VertexIndex {
+ public:
+  std::uint32_t id(const Point3& p) {
+    const auto [it, inserted] = ids_.try_emplace(bits(p), static_cast<std::uint32_t>(ids_.size()));
+    return it->second;
+  }
+  bool contains(const Point3& p) const { return ids_.count(bits(p)) > 0; }
+  std::size_t size() const { return ids_.size(); }
+
+ private:
+  std::unordered_map<PointBits, std::uint32_t, PointBitsHash> ids_;
+};
+
+/// An unordered face key and the orientation (+1 or -1) of an ordered triple relative to it.
+struct FaceKey {
+  std::array<std::uint32_t, 3> v;
+  friend bool operator==(const FaceKey&, const FaceKey&) = default;
+};
+struct FaceKeyHash {
+  std::size_t operator()(const FaceKey& k) const noexcept {
+    std::uint64_t h = k.v[0];
+    h = h * 0x9E3779B97F4A7C15ull ^ k.v[1];
+    h = h * 0x9E3779B97F4A7C15ull ^ k.v[2];
+    return static_cast<std::size_t>(h ^ (h >> 31));
+  }
+};
+FaceKey key_of(std::array<std::uint32_t, 3> f, int& orientation) {
+  // Sorting three items: count the swaps to know the permutation's parity.
+  orientation = 1;
+  if (f[0] > f[1]) std::swap(f[0], f[1]), orientation = -orientation;
+  if (f[1] > f[2]) std::swap(f[1], f[2]), orientation = -orientation;
+  if (f[0] > f[1]) std::swap(f[0], f[1]), orientation = -orientation;
+  return {f};
+}
+
+struct Reporter {
+  Certificate& c;
+  std::unordered_map<std::string, std::size_t> per_kind;
+  void operator()(const std::string& kind, const std::string& message) {
+    c.valid = false;
+    if (per_kind[kind]++ < kMaxProblemsPerKind) c.problems.push_back(message);
+  }
+};
+
+std::string ids(const std::array<VertexId, 4>& t) {
+  std::ostringstream os;
+  os << t[0] << " " << t[1] << " " << t[2] << " " << t[3];
+  return os.str();
+}
+
+/// Checks that a chain of oriented faces is closed: every edge is used as often in each direction.
+std::size_t open_edges(const std::vector<std::array<std::uint32_t, 3>>& faces) {
+  std::unordered_map<std::uint64_t, long> balance;
+  for (const auto& f : faces)
+    for (int i = 0; i < 3; ++i) {
+      const std::uint32_t a = f[i], b = f[(i + 1) % 3];
+      const std::uint64_t key = (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+      balance[key] += a < b ? 1 : -1;
+    }
+  return static_cast<std::size_t>(
+      std::count_if(balance.begin(), balance.end(), [](const auto& e) { return e.second != 0; }));
+}
+
+}  // namespace
+
+double enclosed_volume(const TriangleSoup& s) {
+  if (s.triangles.empty()) return 0;
+  // Against the centre of the bounding box, where the cone volumes are smallest.
+  Point3 lo = s.points.empty() ? Point3{} : s.points[0], hi = lo;
+  for (const Triangle& t : s.triangles)
+    for (VertexId v : t.v) {
+      const Point3& p = s.point(v);
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+  const Point3 r{lo.x / 2 + hi.x / 2, lo.y / 2 + hi.y / 2, lo.z / 2 + hi.z / 2};
+  Sum sum;
+  for (const Triangle& t : s.triangles)
+    sum.add(signed_volume(r, s.point(t.v[0]), s.point(t.v[1]), s.point(t.v[2])));
+  return sum.value();
+}
+
+TriangleSoup boundary_of(const TetMesh& m) {
+  // Labels come from the mesh's listed boundary triangles, where it has them.
+  std::unordered_map<FaceKey, int, FaceKeyHash> labels;
+  for (const Triangle& t : m.boundary) {
+    int o;
+    labels[key_of({t.v[0].value, t.v[1].value, t.v[2].value}, o)] = t.label;
+  }
+  std::unordered_map<FaceKey, std::pair<Triangle, int>, FaceKeyHash> faces;
+  faces.reserve(2 * m.tets.size());
+  for (std::size_t t = 0; t < m.tets.size(); ++t)
+    for (int i = 0; i < 4; ++i) {
+      const auto f = m.face({TetId(t), i});
+      int o;
+      const FaceKey k = key_of({f[0].value, f[1].value, f[2].value}, o);
+      auto [it, inserted] = faces.try_emplace(k, Triangle{f, 0}, 0);
+      ++it->second.second;
+    }
+  TriangleSoup out;
+  out.points = m.points;
+  for (const auto& [k, entry] : faces)
+    if (entry.second == 1) {
+      Triangle t = entry.first;
+      const auto l = labels.find(k);
+      if (l != labels.end()) t.label = l->second;
+      out.triangles.push_back(t);
+    }
+  std::sort(out.triangles.begin(), out.triangles.end(), [](const Triangle& a, const Triangle& b) {
+    return a.v < b.v;
+  });
+  return out;
+}
+
+Certificate certify(const TetMesh& tets, const TriangleSoup& surface) {
+  return certify_partial(tets, Front{}, surface);
+}
+
+Certificate certify_partial(const TetMesh& m, const Front& front, const TriangleSoup& surface) {
+  Certificate c;
+  Reporter report{c, {}};
+
+  // Vertices: the mesh's points first, so that their ids are the mesh's own.
+  VertexIndex index;
+  for (std::size_t v = 0; v < m.points.size(); ++v)
+    if (index.id(m.points[v]) != v)
+      report("duplicate", "mesh vertices " + std::to_string(index.id(m.points[v])) + " and " +
+                              std::to_string(v) + " have the same coordinates");
+  for (const Point3& p : front.points) index.id(p);  // a partial mesh's vertices include the front's
+  for (std::size_t v = 0; v < surface.points.size(); ++v)
+    if (!index.contains(surface.points[v])) {
+      ++c.unmatched_vertices;
+      report("vertex", "surface vertex " + std::to_string(v) + " is not a mesh vertex");
+    }
+
+  // Orientation, exactly.
+  for (std::size_t t = 0; t < m.tets.size(); ++t) {
+    const auto& v = m.tets[t];
+    const Sign s = orient3d(m.point(v[0]), m.point(v[1]), m.point(v[2]), m.point(v[3]));
+    if (s != Sign::Positive) {
+      ++c.inverted;
+      report("inverted", "tet " + std::to_string(t) + " (vertices " + ids(v) + ") is " +
+                             (s == Sign::Zero ? "flat" : "inverted"));
+    }
+  }
+
+  // Faces: each key collects the orientations of the tets on it.
+  struct FaceUse {
+    int tets = 0, tet_orientation = 0, chain = 0, surface = 0, surface_label = 0;
+    std::size_t first_tet = 0;
+  };
+  std::unordered_map<FaceKey, FaceUse, FaceKeyHash> faces;
+  faces.reserve(2 * m.tets.size() + surface.triangles.size());
+  for (std::size_t t = 0; t < m.tets.size(); ++t)
+    for (int i = 0; i < 4; ++i) {
+      const auto f = m.face({TetId(t), i});
+      int o;
+      FaceUse& u = faces[key_of({f[0].value, f[1].value, f[2].value}, o)];
+      if (u.tets == 1 && u.tet_orientation == o) {
+        ++c.same_side_faces;
+        report("same-side", "tets " + std::to_string(u.first_tet) + " and " + std::to_string(t) +
+                                " lie on the same side of their common face");
+      }
+      if (u.tets == 2) {
+        ++c.overshared_faces;
+        report("overshared", "a face of tet " + std::to_string(t) + " belongs to three tets");
+      }
+      if (u.tets == 0) u.first_tet = t;
+      ++u.tets;
+      u.tet_orientation += o;
+      u.chain += o;
+    }
+  // Interior faces cancel in the chain; front faces add (their orientation is outward of the
+  // unmeshed region, so a face between tets and front cancels too).
+  std::vector<std::array<std::uint32_t, 3>> front_faces;
+  for (const Triangle& t : front.triangles) {
+    const std::array<std::uint32_t, 3> f{index.id(front.point(t.v[0])),
+                                         index.id(front.point(t.v[1])),
+                                         index.id(front.point(t.v[2]))};
+    front_faces.push_back(f);
+    int o;
+    faces[key_of(f, o)].chain += o;
+  }
+  for (std::size_t i = 0; i < surface.triangles.size(); ++i) {
+    const Triangle& t = surface.triangles[i];
+    int o;
+    FaceUse& u = faces[key_of({index.id(surface.point(t.v[0])), index.id(surface.point(t.v[1])),
+                               index.id(surface.point(t.v[2]))},
+                              o)];
+    u.surface += o;
+    u.surface_label = t.label;
+  }
+  for (const auto& [k, u] : faces) {
+    if (u.chain == u.surface) continue;
+    std::ostringstream where;
+    where << "face (" << k.v[0] << " " << k.v[1] << " " << k.v[2] << ")";
+    if (u.surface != 0 && u.chain == 0) {
+      ++c.missing_boundary;
+      report("missing", "surface triangle " + where.str() + " is not covered");
+    } else {
+      ++c.extra_boundary;
+      report("extra", where.str() + (u.surface != 0 ? " covers a surface triangle inside out"
+                                                    : " is a boundary face that is not in the surface"));
+    }
+  }
+  if (!front.triangles.empty()) {
+    c.open_front_edges = open_edges(front_faces);
+    if (c.open_front_edges)
+      report("front", "the front is not closed: " + std::to_string(c.open_front_edges) +
+                          " edges are not used equally often in both directions");
+  }
+  // Listed boundary triangles: real boundary faces, outward, with the surface's labels.
+  for (std::size_t i = 0; i < m.boundary.size(); ++i) {
+    const auto& f = m.boundary[i].v;
+    int o;
+    const auto it = faces.find(key_of({f[0].value, f[1].value, f[2].value}, o));
+    if (it == faces.end() || it->second.tets != 1 || it->second.tet_orientation != o) {
+      ++c.label_mismatches;
+      report("listed", "listed boundary triangle " + std::to_string(i) +
+                           " is not an outward boundary face of the tets");
+    } else if (it->second.surface != 0 && it->second.surface_label != m.boundary[i].label) {
+      ++c.label_mismatches;
+      report("label", "boundary triangle " + std::to_string(i) + " has label " +
+                          std::to_string(m.boundary[i].label) + ", the surface says " +
+                          std::to_string(it->second.surface_label));
+    }
+  }
+
+  Sum volume;
+  for (const auto& v : m.tets)
+    volume.add(signed_volume(m.point(v[0]), m.point(v[1]), m.point(v[2]), m.point(v[3])));
+  c.volume = volume.value();
+  c.front_volume = enclosed_volume(front);
+  c.enclosed_volume = enclosed_volume(surface);
+  if (!(c.enclosed_volume > 0)) {
+    report("volume", "the surface encloses no positive volume");
+  } else {
+    c.volume_error = std::fabs(c.volume + c.front_volume - c.enclosed_volume) / c.enclosed_volume;
+    if (!(c.volume_error <= kVolumeTolerance)) {
+      std::ostringstream os;
+      os << "tet volumes " << c.volume << (front.triangles.empty() ? "" : " plus front volume ")
+         << (front.triangles.empty() ? "" : std::to_string(c.front_volume)) << " differ from the enclosed volume "
+         << c.enclosed_volume << " by " << c.volume_error << " relative";
+      report("volume", os.str());
+    }
+  }
+  return c;
+}
+
+QualityReport quality_report(const TetMesh& m) {
+  QualityReport r;
+  r.n_vertices = m.points.size();
+  r.n_tets = m.tets.size();
+  if (m.tets.empty()) return r;
+  r.q_min = INFINITY;
+  r.min_dihedral_deg = INFINITY;
+  r.max_dihedral_deg = -INFINITY;
+  Sum q_sum;
+  for (const auto& v : m.tets) {
+    const Point3 &a = m.point(v[0]), &b = m.point(v[1]), &c = m.point(v[2]), &d = m.point(v[3]);
+    const double q = quality(a, b, c, d);
+    r.q_min = std::min(r.q_min, q);
+    q_sum.add(q);
+    double threshold = 0.1;
+    for (auto& count : r.above) {
+      count += q > threshold;
+      threshold /= 10;
+    }
+    for (double angle : dihedral_angles(a, b, c, d)) {
+      const double deg = angle * 180 / std::numbers::pi;
+      r.min_dihedral_deg = std::min(r.min_dihedral_deg, deg);
+      r.max_dihedral_deg = std::max(r.max_dihedral_deg, deg);
+    }
+  }
+  r.q_mean = q_sum.value() / static_cast<double>(m.tets.size());
+  return r;
+}
+
+}  // namespace tetfront

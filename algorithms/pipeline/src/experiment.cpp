@@ -1,0 +1,181 @@
+// Config file -> experiment: parse with toml++, expand sweeps, build every stage up front.
+
+#include "tetfront/pipeline/experiment.hpp"
+
+#include <toml++/toml.h>
+
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+namespace tetfront {
+namespace {
+
+std::string at(const std::filesystem::path& file, const toml::source_region& r) {
+  return file.string() + ":" + std::to_string(r.begin.line);
+}
+
+ParamValue scalar(const toml::node& n, const std::string& where, const std::string& key) {
+  if (const auto* v = n.as_integer()) return ParamValue{v->get()};
+  if (const auto* v = n.as_floating_point()) return ParamValue{v->get()};
+  if (const auto* v = n.as_boolean()) return ParamValue{v->get()};
+  if (const auto* v = n.as_string()) return ParamValue{v->get()};
+  throw ConfigError(where + ": '" + key + "' must be a number, a boolean, a string or an array of them");
+}
+
+struct StageTable {
+  std::string strategy, where;
+  std::vector<std::pair<std::string, std::vector<std::pair<ParamValue, std::string>>>> keys;
+};
+
+StageTable read_stage(const std::filesystem::path& file, const toml::table& root, const char* name,
+                      const std::string& default_strategy = "") {
+  const toml::node* node = root.get(name);
+  if (!node)
+    throw ConfigError(file.string() + ": missing table [" + name + "] (with a 'strategy' key)");
+  const toml::table* t = node->as_table();
+  if (!t) throw ConfigError(at(file, node->source()) + ": '" + name + "' must be a table");
+  StageTable st;
+  st.strategy = default_strategy;
+  st.where = at(file, t->source());
+  for (const auto& [k, v] : *t) {
+    const std::string key(k.str());
+    const std::string where = at(file, v.source());
+    if (key == "strategy") {
+      if (!v.is_string()) throw ConfigError(where + ": 'strategy' must be a string");
+      st.strategy = v.as_string()->get();
+      continue;
+    }
+    std::vector<std::pair<ParamValue, std::string>> values;
+    if (const auto* arr = v.as_array()) {
+      if (arr->empty()) throw ConfigError(where + ": '" + key + "' is an empty sweep");
+      for (const auto& e : *arr) values.emplace_back(scalar(e, at(file, e.source()), key), at(file, e.source()));
+    } else {
+      values.emplace_back(scalar(v, where, key), where);
+    }
+    st.keys.emplace_back(key, std::move(values));
+  }
+  if (st.strategy.empty()) throw ConfigError(st.where + ": [" + name + "] needs a 'strategy'");
+  return st;
+}
+
+
+toml::table parse_file(const std::filesystem::path& file, std::string& text) {
+  std::ifstream in(file);
+  if (!in) throw ConfigError(file.string() + ": cannot open the config file");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  text = buf.str();
+  try {
+    return toml::parse(text, file.string());
+  } catch (const toml::parse_error& err) {
+    throw ConfigError(file.string() + ":" + std::to_string(err.source().begin.line) + ":" +
+                      std::to_string(err.source().begin.column) + ": " +
+                      std::string(err.description()));
+  }
+}
+
+Params single_params(const StageTable& st, const std::string& base_dir) {
+  Params p(st.where);
+  p.set_base_dir(base_dir);
+  for (const auto& [key, values] : st.keys) {
+    if (values.size() != 1) throw ConfigError(values[1].second + ": '" + key + "' cannot be a sweep here");
+    p.set(key, values[0].first, values[0].second);
+  }
+  return p;
+}
+
+}  // namespace
+
+VolumeStage load_mesher(const std::filesystem::path& file, const std::string& strategy) {
+  if (file.empty()) return make_volume_mesher(strategy, Params("command line"), "command line");
+  std::string text;
+  const toml::table root = parse_file(file, text);
+  for (const auto& [k, v] : root)
+    if (k.str() != "mesher")
+      throw ConfigError(at(file, v.source()) + ": unknown key '" + std::string(k.str()) +
+                        "' (a mesher config holds a [mesher] table)");
+  if (!root.get("mesher")) return make_volume_mesher(strategy, Params(file.string()), file.string());
+  StageTable st = read_stage(file, root, "mesher", strategy);
+  return make_volume_mesher(st.strategy, single_params(st, file.parent_path().string()), st.where);
+}
+
+
+std::string RunPoint::label() const {
+  if (sweep.empty()) return "base";
+  std::string s;
+  for (const auto& [k, v] : sweep) s += (s.empty() ? "" : " ") + k.substr(k.find('.') + 1) + "=" + v;
+  return s;
+}
+
+Experiment load_experiment(const std::filesystem::path& file) {
+  Experiment e;
+  e.file = file;
+  const toml::table root = parse_file(file, e.config_text);
+  e.name = file.stem().string();
+  for (const auto& [k, v] : root) {
+    const std::string key(k.str());
+    const std::string where = at(file, v.source());
+    if (key == "name") {
+      if (!v.is_string()) throw ConfigError(where + ": 'name' must be a string");
+      e.name = v.as_string()->get();
+    } else if (key == "description") {
+      if (!v.is_string()) throw ConfigError(where + ": 'description' must be a string");
+      e.description = v.as_string()->get();
+    } else if (key == "repeats") {
+      const auto* n = v.as_integer();
+      if (!n || n->get() < 1 || n->get() > 1000)
+        throw ConfigError(where + ": 'repeats' must be an integer in 1..1000");
+      e.repeats = static_cast<int>(n->get());
+    } else if (key != "source" && key != "mesher") {
+      throw ConfigError(where + ": unknown key '" + key +
+                        "' (expected name, description, repeats, [source], [mesher])");
+    }
+  }
+  const StageTable stages[2] = {read_stage(file, root, "source"), read_stage(file, root, "mesher")};
+  const char* prefix[2] = {"source.", "mesher."};
+  const std::string base_dir = file.parent_path().string();
+
+  // The cartesian product of all swept keys, in order of appearance.
+  struct Dim {
+    int stage;
+    std::size_t key;
+  };
+  std::vector<Dim> dims;
+  for (int s = 0; s < 2; ++s)
+    for (std::size_t k = 0; k < stages[s].keys.size(); ++k)
+      if (stages[s].keys[k].second.size() > 1) {
+        dims.push_back({s, k});
+        e.sweep_keys.push_back(prefix[s] + stages[s].keys[k].first);
+      }
+  std::vector<std::size_t> choice(dims.size(), 0);
+  for (;;) {
+    RunPoint p;
+    Params params[2] = {Params(stages[0].where), Params(stages[1].where)};
+    for (int s = 0; s < 2; ++s) {
+      params[s].set_base_dir(base_dir);
+      for (std::size_t k = 0; k < stages[s].keys.size(); ++k) {
+        const auto& [key, values] = stages[s].keys[k];
+        std::size_t pick = 0;
+        for (std::size_t d = 0; d < dims.size(); ++d)
+          if (dims[d].stage == s && dims[d].key == k) pick = choice[d];
+        params[s].set(key, values[pick].first, values[pick].second);
+        if (values.size() > 1) p.sweep.emplace_back(prefix[s] + key, to_string(values[pick].first));
+      }
+    }
+    p.source_name = stages[0].strategy;
+    p.mesher_name = stages[1].strategy;
+    p.source = make_source(stages[0].strategy, params[0], stages[0].where);
+    p.mesher = make_volume_mesher(stages[1].strategy, params[1], stages[1].where);
+    e.points.push_back(std::move(p));
+    std::size_t d = 0;
+    for (; d < dims.size(); ++d) {
+      if (++choice[d] < stages[dims[d].stage].keys[dims[d].key].second.size()) break;
+      choice[d] = 0;
+    }
+    if (d == dims.size()) break;
+  }
+  return e;
+}
+
+}  // namespace tetfront

@@ -1,0 +1,139 @@
+#include "tetfront/pipeline/registry.hpp"
+
+#include <filesystem>
+
+#include "tetfront/mesh/io.hpp"
+#include "tetfront/surface/builtin.hpp"
+#include "tetfront/volume/aft.hpp"
+#include "tetfront/volume/cgal_mesh3.hpp"
+
+namespace tetfront {
+namespace {
+
+int int_in(const Params& p, const std::string& key, std::int64_t fallback, int lo, int hi) {
+  const std::int64_t v = p.get_int(key, fallback);
+  if (v < lo || v > hi)
+    throw ConfigError(p.where(key) + ": '" + key + "' must be in " + std::to_string(lo) + ".." +
+                      std::to_string(hi) + ", got " + std::to_string(v));
+  return static_cast<int>(v);
+}
+
+double non_negative(const Params& p, const std::string& key, double fallback) {
+  const double v = p.get_double(key, fallback);
+  if (!(v >= 0)) throw ConfigError(p.where(key) + ": '" + key + "' must be >= 0");
+  return v;
+}
+
+}  // namespace
+
+const std::map<std::string, Strategy<SourceStage>>& source_strategies() {
+  static const std::map<std::string, Strategy<SourceStage>> kSources{
+      {"box",
+       {"unit cube, n x n squares per face split in two (n)",
+        [](const Params& p) -> SourceStage {
+          const int n = int_in(p, "n", 4, 1, 2000);
+          p.reject_unknown("box");
+          return [n] { return make_box(n); };
+        }}},
+      {"sphere",
+       {"unit sphere from an icosahedron subdivided `level` times",
+        [](const Params& p) -> SourceStage {
+          const int level = int_in(p, "level", 2, 0, 10);
+          p.reject_unknown("sphere");
+          return [level] { return make_icosphere(level); };
+        }}},
+      {"file",
+       {"a surface file: OFF, STL, OBJ, PLY, Medit, Gmsh, Ani3D (path)",
+        [](const Params& p) -> SourceStage {
+          std::filesystem::path path = p.require_string("path");
+          if (path.is_relative() && !p.base_dir().empty()) path = p.base_dir() / path;
+          p.reject_unknown("file");
+          return [path] { return read_surface(path); };
+        }}},
+  };
+  return kSources;
+}
+
+const std::map<std::string, Strategy<VolumeStage>>& volume_strategies() {
+  static const std::map<std::string, Strategy<VolumeStage>> kMeshers{
+      {"aft",
+       {"the advancing front technique (Algorithm 3); may leave a front",
+        [](const Params& p) -> VolumeStage {
+          AftOptions o;
+          const std::string pred = p.get_string("predicates", "exact");
+          try {
+            o.predicates = policy_from_name(pred);
+          } catch (const std::invalid_argument& e) {
+            throw ConfigError(p.where("predicates") + ": " + e.what());
+          }
+          const std::string size = p.get_string("size", "coarsening");
+          if (size == "coarsening") {
+            o.size.kind = SizeField::Kind::Coarsening;
+            o.size.k = p.get_double("coarsening", 1.0);
+            if (!(o.size.k >= 1))
+              throw ConfigError(p.where("coarsening") + ": 'coarsening' must be >= 1");
+          } else if (size == "function") {
+            o.size.h0 = p.get_double("h", 0);
+            o.size.gradient = p.get_double("gradient", 0);
+            o.size.kind = o.size.gradient == 0 ? SizeField::Kind::Constant : SizeField::Kind::Graded;
+            o.size.centre = {p.get_double("centre_x", 0), p.get_double("centre_y", 0),
+                             p.get_double("centre_z", 0)};
+            if (!(o.size.h0 > 0)) throw ConfigError(p.where("h") + ": size = \"function\" needs h > 0");
+          } else {
+            throw ConfigError(p.where("size") + ": 'size' must be \"coarsening\" or \"function\"");
+          }
+          const std::string order = p.get_string("order", "distance");
+          if (order == "distance") o.order = CandidateOrder::Distance;
+          else if (order == "quality") o.order = CandidateOrder::Quality;
+          else throw ConfigError(p.where("order") + ": 'order' must be \"distance\" or \"quality\"");
+          o.min_quality = non_negative(p, "min_quality", o.min_quality);
+          o.vicinity = non_negative(p, "vicinity", o.vicinity);
+          o.search_radius = non_negative(p, "search_radius", o.search_radius);
+          o.min_front_dihedral_deg = non_negative(p, "min_front_dihedral", o.min_front_dihedral_deg);
+          o.max_rounds = int_in(p, "max_rounds", o.max_rounds, 1, 100000);
+          o.profile = p.get_bool("profile", false);
+          p.reject_unknown("aft");
+          return [o](const TriangleSoup& s) { return mesh_aft(s, o); };
+        }}},
+      {"cgal-mesh3",
+       {"CGAL Mesh_3 on the polyhedral domain (remeshes the surface)",
+        [](const Params& p) -> VolumeStage {
+          CgalMesh3Options o;
+          o.facet_angle = non_negative(p, "facet_angle", o.facet_angle);
+          o.facet_size = non_negative(p, "facet_size", o.facet_size);
+          o.facet_distance = non_negative(p, "facet_distance", o.facet_distance);
+          o.cell_radius_edge_ratio =
+              non_negative(p, "cell_radius_edge_ratio", o.cell_radius_edge_ratio);
+          o.cell_size = non_negative(p, "cell_size", o.cell_size);
+          o.features = p.get_bool("features", o.features);
+          p.reject_unknown("cgal-mesh3");
+          return [o](const TriangleSoup& s) { return mesh_cgal_mesh3(s, o); };
+        }}},
+  };
+  return kMeshers;
+}
+
+namespace {
+template <class Stage>
+Stage make(const std::map<std::string, Strategy<Stage>>& all, const char* what,
+           const std::string& name, const Params& params, const std::string& where) {
+  const auto it = all.find(name);
+  if (it == all.end()) {
+    std::string known;
+    for (const auto& [n, s] : all) known += (known.empty() ? "" : ", ") + n;
+    throw ConfigError(where + ": unknown " + what + " strategy '" + name + "' (known: " + known + ")");
+  }
+  return it->second.make(params);
+}
+}  // namespace
+
+SourceStage make_source(const std::string& name, const Params& params, const std::string& where) {
+  return make(source_strategies(), "source", name, params, where);
+}
+
+VolumeStage make_volume_mesher(const std::string& name, const Params& params,
+                               const std::string& where) {
+  return make(volume_strategies(), "volume mesher", name, params, where);
+}
+
+}  // namespace tetfront

@@ -1,0 +1,87 @@
+// The face octree of the paper's Section 2.2. A face with centre c and radius R (largest distance
+// from c to its vertices) is kept in the node at the smallest level n with R <= 2^-n H whose cell
+// contains c. A query for a ball (x, r) returns every face whose own ball meets it,
+// |c - x| <= r + R, visiting only the nodes whose cell, grown by its level's radius bound, meets
+// the query ball: O(log N + K).
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "tetfront/kernel/types.hpp"
+
+namespace tetfront {
+
+class FaceOctree {
+ public:
+  /// The cube [lo, lo + H]^3 must contain every face centre; levels stop at max_level.
+  FaceOctree(const Point3& lo, double H, int max_level = 24);
+
+  void insert(std::uint32_t face, const Point3& centre, double radius);
+  void remove(std::uint32_t face);
+  bool contains(std::uint32_t face) const {
+    return face < where_.size() && where_[face].node != kNone;
+  }
+  std::size_t size() const { return size_; }
+
+  /// Calls visit(face) for every face with |centre - x| <= r + radius.
+  template <class Visit>
+  void query(const Point3& x, double r, Visit&& visit) const {
+    query_node(0, lo_, H_, x, r, visit);
+  }
+
+  /// The level of a face of radius R (exposed for tests).
+  int level_of(double radius) const;
+
+ private:
+  static constexpr std::uint32_t kNone = 0xffffffffu;
+  struct Node {
+    std::array<std::uint32_t, 8> child;
+    std::vector<std::uint32_t> faces;
+    Node() { child.fill(kNone); }
+  };
+  struct Entry {
+    std::uint32_t node = kNone, slot = 0;
+    Point3 centre{};
+    double radius = 0;
+  };
+
+  /// Distance from v to the interval [lo, lo + size] (plain comparisons: std::fmax is a call).
+  static double gap(double lo, double size, double v) {
+    return v < lo ? lo - v : (v > lo + size ? v - (lo + size) : 0.0);
+  }
+
+  template <class Visit>
+  void query_node(std::uint32_t n, const Point3& lo, double size, const Point3& x, double r,
+                  Visit& visit) const {
+    // Faces below this node have radius <= size and centres in the cell.
+    const double dx = gap(lo.x, size, x.x), dy = gap(lo.y, size, x.y), dz = gap(lo.z, size, x.z);
+    const double reach = r + size;
+    if (dx * dx + dy * dy + dz * dz > reach * reach) return;
+    const Node& node = nodes_[n];
+    for (std::uint32_t f : node.faces) {
+      const Entry& e = where_[f];
+      const double ex = e.centre.x - x.x, ey = e.centre.y - x.y, ez = e.centre.z - x.z;
+      const double lim = r + e.radius;
+      if (ex * ex + ey * ey + ez * ez <= lim * lim) visit(f);
+    }
+    const double half = size / 2;
+    for (int i = 0; i < 8; ++i) {
+      if (node.child[i] == kNone) continue;
+      const Point3 clo{lo.x + (i & 1 ? half : 0), lo.y + (i & 2 ? half : 0),
+                       lo.z + (i & 4 ? half : 0)};
+      query_node(node.child[i], clo, half, x, r, visit);
+    }
+  }
+
+  Point3 lo_;
+  double H_;
+  int max_level_;
+  std::vector<Node> nodes_;
+  std::vector<Entry> where_;
+  std::size_t size_ = 0;
+};
+
+}  // namespace tetfront

@@ -1,0 +1,60 @@
+#include "tetfront/spatial/face_octree.hpp"
+
+#include <algorithm>
+
+namespace tetfront {
+
+FaceOctree::FaceOctree(const Point3& lo, double H, int max_level)
+    : lo_(lo), H_(H), max_level_(max_level) {
+  nodes_.emplace_back();
+}
+
+int FaceOctree::level_of(double radius) const {
+  if (!(radius > 0)) return max_level_;
+  // The smallest n with radius <= 2^-n H, i.e. n = floor(log2(H / radius)), checked exactly.
+  int n = std::max(0, static_cast<int>(std::floor(std::log2(H_ / radius))));
+  while (n > 0 && radius > std::ldexp(H_, -n)) --n;
+  while (n < max_level_ && radius <= std::ldexp(H_, -(n + 1))) ++n;
+  return std::min(n, max_level_);
+}
+
+void FaceOctree::insert(std::uint32_t face, const Point3& centre, double radius) {
+  if (face >= where_.size()) where_.resize(face + 1);
+  const int level = level_of(radius);
+  std::uint32_t n = 0;
+  Point3 lo = lo_;
+  double size = H_;
+  for (int l = 0; l < level; ++l) {
+    const double half = size / 2;
+    // Clamp to the root cell: a centre on or past the boundary goes to the nearest child.
+    const int i = (centre.x >= lo.x + half ? 1 : 0) | (centre.y >= lo.y + half ? 2 : 0) |
+                  (centre.z >= lo.z + half ? 4 : 0);
+    if (nodes_[n].child[i] == kNone) {
+      nodes_[n].child[i] = static_cast<std::uint32_t>(nodes_.size());
+      nodes_.emplace_back();
+    }
+    n = nodes_[n].child[i];
+    lo = {lo.x + (i & 1 ? half : 0), lo.y + (i & 2 ? half : 0), lo.z + (i & 4 ? half : 0)};
+    size = half;
+  }
+  Entry& e = where_[face];
+  e.node = n;
+  e.slot = static_cast<std::uint32_t>(nodes_[n].faces.size());
+  e.centre = centre;
+  e.radius = radius;
+  nodes_[n].faces.push_back(face);
+  ++size_;
+}
+
+void FaceOctree::remove(std::uint32_t face) {
+  Entry& e = where_[face];
+  auto& list = nodes_[e.node].faces;
+  const std::uint32_t last = list.back();
+  list[e.slot] = last;
+  where_[last].slot = e.slot;
+  list.pop_back();
+  e.node = kNone;
+  --size_;
+}
+
+}  // namespace tetfront

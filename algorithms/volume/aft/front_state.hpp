@@ -1,0 +1,146 @@
+// The advancing front's state: the live faces with their heap, octree and lookup by vertices.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <queue>
+#include <unordered_map>
+#include <vector>
+
+#include "tetfront/kernel/types.hpp"
+#include "tetfront/spatial/face_octree.hpp"
+
+namespace tetfront::aft {
+
+struct FaceRec {
+  std::array<std::uint32_t, 3> v;
+  int label;
+  bool alive = true;
+  bool original = false;  ///< an input face: when it leaves the front it is mesh boundary
+  bool visited = false;
+  double area = 0;
+  Point3 centre{};
+  double radius = 0;
+};
+
+inline std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
+  return (std::uint64_t(a) << 32) | b;
+}
+
+struct TripleKey {
+  std::array<std::uint32_t, 3> v;
+  friend bool operator==(const TripleKey&, const TripleKey&) = default;
+};
+struct TripleHash {
+  std::size_t operator()(const TripleKey& k) const noexcept {
+    std::uint64_t h = k.v[0];
+    h = h * 0x9E3779B97F4A7C15ull ^ k.v[1];
+    h = h * 0x9E3779B97F4A7C15ull ^ k.v[2];
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+};
+inline TripleKey sorted(std::array<std::uint32_t, 3> v) {
+  std::sort(v.begin(), v.end());
+  return {v};
+}
+/// (a, b, c) is a cyclic rotation of f, i.e. the same oriented face.
+inline bool same_orientation(const std::array<std::uint32_t, 3>& f, std::uint32_t a,
+                             std::uint32_t b, std::uint32_t c) {
+  return (f[0] == a && f[1] == b && f[2] == c) || (f[0] == b && f[1] == c && f[2] == a) ||
+         (f[0] == c && f[1] == a && f[2] == b);
+}
+
+class FrontState {
+ public:
+  static constexpr std::uint32_t kNone = 0xffffffffu;
+
+  FrontState(std::vector<Point3>& points, const Point3& lo, double H)
+      : points_(points), octree_(lo, H) {}
+
+  std::uint32_t add(std::array<std::uint32_t, 3> v, int label, bool original) {
+    const std::uint32_t id = static_cast<std::uint32_t>(faces_.size());
+    FaceRec f;
+    f.v = v;
+    f.label = label;
+    f.original = original;
+    const Point3 &a = points_[v[0]], &b = points_[v[1]], &c = points_[v[2]];
+    const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
+    const double wx = c.x - a.x, wy = c.y - a.y, wz = c.z - a.z;
+    const double nx = uy * wz - uz * wy, ny = uz * wx - ux * wz, nz = ux * wy - uy * wx;
+    f.area = 0.5 * std::sqrt(nx * nx + ny * ny + nz * nz);
+    f.centre = {(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3, (a.z + b.z + c.z) / 3};
+    for (const Point3* p : {&a, &b, &c}) {
+      const double dx = p->x - f.centre.x, dy = p->y - f.centre.y, dz = p->z - f.centre.z;
+      f.radius = std::max(f.radius, std::sqrt(dx * dx + dy * dy + dz * dz));
+    }
+    faces_.push_back(f);
+    by_vertices_[sorted(v)] = id;
+    octree_.insert(id, f.centre, f.radius);
+    for (std::uint32_t x : v) {
+      if (x >= vertex_faces_.size()) vertex_faces_.resize(x + 1);
+      vertex_faces_[x].push_back(id);
+    }
+    heap_.push({f.area, id});
+    ++alive_;
+    return id;
+  }
+
+  void remove(std::uint32_t id) {
+    FaceRec& f = faces_[id];
+    f.alive = false;
+    by_vertices_.erase(sorted(f.v));
+    octree_.remove(id);
+    for (std::uint32_t x : f.v) {
+      auto& list = vertex_faces_[x];
+      list.erase(std::find(list.begin(), list.end(), id));
+    }
+    --alive_;
+  }
+
+  /// The live face on the vertex set {a, b, c}, whatever its orientation, or kNone.
+  std::uint32_t find(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
+    const auto it = by_vertices_.find(sorted({a, b, c}));
+    return it == by_vertices_.end() ? kNone : it->second;
+  }
+
+  /// The smallest live, unvisited face, or kNone.
+  std::uint32_t pop_smallest() {
+    while (!heap_.empty()) {
+      const std::uint32_t id = heap_.top().second;
+      heap_.pop();
+      if (faces_[id].alive && !faces_[id].visited) return id;
+    }
+    return kNone;
+  }
+  /// A new round: clear the visited marks and rebuild the heap from the live faces.
+  void new_round() {
+    heap_ = {};
+    for (std::uint32_t id = 0; id < faces_.size(); ++id)
+      if (faces_[id].alive) {
+        faces_[id].visited = false;
+        heap_.push({faces_[id].area, id});
+      }
+  }
+
+  FaceRec& face(std::uint32_t id) { return faces_[id]; }
+  const FaceRec& face(std::uint32_t id) const { return faces_[id]; }
+  std::size_t alive() const { return alive_; }
+  std::size_t face_count() const { return faces_.size(); }
+  const std::vector<std::uint32_t>& faces_at(std::uint32_t v) const { return vertex_faces_[v]; }
+  bool on_front(std::uint32_t v) const { return v < vertex_faces_.size() && !vertex_faces_[v].empty(); }
+  const FaceOctree& octree() const { return octree_; }
+
+ private:
+  using HeapItem = std::pair<double, std::uint32_t>;
+  std::vector<Point3>& points_;
+  std::vector<FaceRec> faces_;
+  std::unordered_map<TripleKey, std::uint32_t, TripleHash> by_vertices_;
+  std::vector<std::vector<std::uint32_t>> vertex_faces_;
+  std::priority_queue<HeapItem, std::vector<HeapItem>, std::greater<HeapItem>> heap_;
+  FaceOctree octree_;
+  std::size_t alive_ = 0;
+};
+
+}  // namespace tetfront::aft

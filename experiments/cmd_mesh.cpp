@@ -1,0 +1,71 @@
+// `tetfront mesh IN -o OUT`: surface in, certified tet mesh out.
+
+#include <chrono>
+#include <cstdio>
+
+#include "cli_util.hpp"
+#include "tetfront/mesh/certificate.hpp"
+#include "tetfront/mesh/io.hpp"
+#include "tetfront/mesh/surface_check.hpp"
+#include "tetfront/pipeline/experiment.hpp"
+
+namespace tetfront::cli {
+
+void print_quality(const QualityReport& q);
+
+int mesh(const Args& args) {
+  po::options_description opts(
+      "usage: tetfront mesh IN -o OUT [OPTIONS]\n\n"
+      "Meshes the volume bounded by the surface IN and writes the tet mesh to OUT (.mesh, .vtu,\n"
+      "or .msh, by extension). The surface must pass `tetfront info`; the result must pass the\n"
+      "certificate, or nothing is written.\n\noptions");
+  std::string out, mesher = "cgal-mesh3", config;
+  opts.add_options()("help,h", "show this help")("output,o", po::value(&out)->required(),
+                                                  "output mesh file")(
+      "mesher,m", po::value(&mesher)->default_value(mesher),
+      "volume mesher strategy (today: cgal-mesh3, which remeshes the surface)")(
+      "config,c", po::value(&config), "TOML file with a [mesher] table of options")(
+      "quiet,q", "print nothing but errors");
+  po::options_description hidden;
+  hidden.add_options()("input", po::value<std::string>()->required(), "surface file");
+  po::positional_options_description pos;
+  pos.add("input", 1);
+  po::variables_map vm;
+  if (!parse(args, opts, hidden, pos, vm)) return 0;
+  const bool quiet = vm.count("quiet") > 0;
+  const std::string in = vm["input"].as<std::string>();
+  format_of(out);  // an unknown output format fails before any work
+  const VolumeStage stage = load_mesher(config, mesher);
+  const TriangleSoup surface = read_surface(in);
+  const SurfaceReport r = check_surface(surface);
+  if (!r.valid()) {
+    std::fprintf(stderr, "tetfront mesh: %s cannot be meshed (%zu problems):\n", in.c_str(),
+                 r.problems_total);
+    for (std::size_t i = 0; i < r.problems.size() && i < 10; ++i)
+      std::fprintf(stderr, "  %s: %s\n", name(r.problems[i].kind), r.problems[i].message.c_str());
+    return 1;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const VolumeResult result = stage(surface);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const Certificate c = result.surface_kept
+                            ? certify_partial(result.mesh, result.leftover, surface)
+                            : certify(result.mesh, boundary_of(result.mesh));
+  if (!c.valid || !result.leftover.triangles.empty()) {
+    std::fprintf(stderr, "tetfront mesh: the %s result is not a valid mesh of %s; nothing written\n",
+                 mesher.c_str(), in.c_str());
+    for (const auto& p : c.problems) std::fprintf(stderr, "  %s\n", p.c_str());
+    if (!result.leftover.triangles.empty())
+      std::fprintf(stderr, "  %zu front faces left unmeshed\n", result.leftover.triangles.size());
+    return 1;
+  }
+  write_volume(out, result.mesh);
+  if (!quiet) {
+    std::printf("%s: %zu tets in %.3g s (%s%s)\n", out.c_str(), result.mesh.tets.size(), secs,
+                mesher.c_str(), result.surface_kept ? "" : ", surface remeshed");
+    print_quality(quality_report(result.mesh));
+  }
+  return 0;
+}
+
+}  // namespace tetfront::cli

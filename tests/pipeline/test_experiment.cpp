@@ -1,0 +1,130 @@
+// Config files: sweeps expand, and every mistake is an error naming the file and line.
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "tetfront/pipeline/experiment.hpp"
+
+namespace tetfront {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path write_config(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / "tetfront-test-configs";
+  fs::create_directories(dir);
+  const fs::path p = dir / name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+std::string error_of(const fs::path& p) {
+  try {
+    load_experiment(p);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* kGood = R"(name = "t"
+repeats = 2
+[source]
+strategy = "box"
+n = [1, 2, 3]
+[mesher]
+strategy = "cgal-mesh3"
+cell_size = [0.5, 0.25]
+)";
+
+TEST(Experiment, SweepsExpandToTheCartesianProduct) {
+  const Experiment e = load_experiment(write_config("good.toml", kGood));
+  EXPECT_EQ(e.name, "t");
+  EXPECT_EQ(e.repeats, 2);
+  ASSERT_EQ(e.points.size(), 6u);
+  EXPECT_EQ(e.sweep_keys, (std::vector<std::string>{"source.n", "mesher.cell_size"}));
+  EXPECT_EQ(e.points[0].label(), "n=1 cell_size=0.5");
+  EXPECT_EQ(e.points[5].label(), "n=3 cell_size=0.25");
+  EXPECT_EQ(e.points[0].source().triangles.size(), 12u);
+  EXPECT_EQ(e.points[1].source().triangles.size(), 48u);
+}
+
+TEST(Experiment, ErrorsNameTheFileAndLine) {
+  struct Case {
+    const char* file;
+    const char* text;
+    const char* expect;
+  };
+  const Case cases[] = {
+      {"unknown_key.toml", "[source]\nstrategy = \"box\"\nsize = 3\n[mesher]\nstrategy = \"cgal-mesh3\"\n",
+       "unknown_key.toml:3: unknown key 'size' for strategy 'box'"},
+      {"unknown_strategy.toml", "[source]\nstrategy = \"torus\"\n[mesher]\nstrategy = \"cgal-mesh3\"\n",
+       "unknown_strategy.toml:1: unknown source strategy 'torus'"},
+      {"unknown_top.toml", "repeat = 3\n[source]\nstrategy = \"box\"\n[mesher]\nstrategy = \"cgal-mesh3\"\n",
+       "unknown_top.toml:1: unknown key 'repeat'"},
+      {"bad_type.toml", "[source]\nstrategy = \"box\"\nn = \"four\"\n[mesher]\nstrategy = \"cgal-mesh3\"\n",
+       "bad_type.toml:3: 'n' must be an integer"},
+      {"out_of_range.toml", "[source]\nstrategy = \"box\"\nn = 0\n[mesher]\nstrategy = \"cgal-mesh3\"\n",
+       "out_of_range.toml:3: 'n' must be in 1..2000"},
+      {"syntax.toml", "[source]\nstrategy = \"box\nn = 2\n", "syntax.toml:2:"},
+      {"no_mesher.toml", "[source]\nstrategy = \"box\"\n", "missing table [mesher]"},
+      {"mesher_key.toml", "[source]\nstrategy = \"box\"\n[mesher]\nstrategy = \"cgal-mesh3\"\ncell = 1\n",
+       "mesher_key.toml:5: unknown key 'cell' for strategy 'cgal-mesh3'"},
+      {"empty_sweep.toml", "[source]\nstrategy = \"box\"\nn = []\n[mesher]\nstrategy = \"cgal-mesh3\"\n",
+       "empty_sweep.toml:3: 'n' is an empty sweep"},
+  };
+  for (const Case& c : cases) {
+    const std::string err = error_of(write_config(c.file, c.text));
+    EXPECT_NE(err.find(c.expect), std::string::npos) << c.file << ": got \"" << err << "\"";
+  }
+  EXPECT_NE(error_of("/nonexistent/x.toml").find("cannot open"), std::string::npos);
+}
+
+TEST(Experiment, SpreadIsMedianAndExtremes) {
+  const Spread s = spread({3, 1, 2, 10});
+  EXPECT_EQ(s.median, 2.5);
+  EXPECT_EQ(s.min, 1);
+  EXPECT_EQ(s.max, 10);
+}
+
+TEST(Experiment, RunsAndWritesTheTables) {
+  const Experiment e = load_experiment(write_config("run.toml", R"(name = "run"
+repeats = 2
+[source]
+strategy = "box"
+n = [1, 2]
+[mesher]
+strategy = "cgal-mesh3"
+cell_size = 0.5
+facet_size = 0.5
+)"));
+  const auto records = run_experiment(e, {});
+  ASSERT_EQ(records.size(), 2u);
+  for (const RunRecord& r : records) {
+    EXPECT_TRUE(r.valid) << r.first_problem;
+    EXPECT_GT(r.n_tets, 0u);
+    EXPECT_EQ(r.seconds.size(), 2u);
+    EXPECT_FALSE(r.surface_kept);
+    EXPECT_GT(r.volume_fraction, 0.9);
+    EXPECT_LT(r.volume_fraction, 1.1);
+  }
+  EXPECT_EQ(records[0].n_faces, 12u);
+  const fs::path out = fs::temp_directory_path() / "tetfront-test-results";
+  fs::remove_all(out);
+  const auto files = write_results(e, records, out);
+  for (const auto& f : files) EXPECT_GT(fs::file_size(f), 100u) << f;
+  std::ifstream md(out / "table.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("| n | N_F |"), std::string::npos);
+  EXPECT_NE(text.find("## Provenance"), std::string::npos);
+  EXPECT_NE(text.find("git commit:"), std::string::npos);
+  std::ifstream png(out / "quality.png", std::ios::binary);
+  char magic[4] = {};
+  png.read(magic, 4);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+}
+
+}  // namespace
+}  // namespace tetfront
