@@ -3,8 +3,6 @@
 #include "tetfront/volume/aft.hpp"
 
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -86,7 +84,6 @@ class Aft {
         continue;
       }
       ++stats_.steps;
-      if (std::getenv("TETFRONT_AFT_TRACE") && stats_.steps % 2000 == 0) std::fprintf(stderr, "steps %zu tets %zu alive %zu points %zu near %zu round %zu\n", stats_.steps, mesh_.tets.size(), front_.alive(), points_.size(), near_.size(), stats_.rounds);
       if (advance(f)) {
         ++added_in_round;
       } else {
@@ -186,11 +183,6 @@ class Aft {
       const Point3 pd = k.v == new_id ? P : points_[k.v];
       if (suitable(fid, a, b, c, k.v, pd)) {
         if (k.v == new_id) {
-          if (std::getenv("TETFRONT_AFT_TRACE") && (P.x < 0 || P.y < 0 || P.z < 0 || P.x > 1 || P.y > 1 || P.z > 1)) {
-            std::fprintf(stderr, "outside point at step %zu: %g %g %g from face %u (%u %u %u) h %g\n", stats_.steps, P.x, P.y, P.z, fid, a, b, c, h);
-            std::fprintf(stderr, "  a %a %a %a\n  b %a %a %a\n  c %a %a %a\n", pa.x, pa.y, pa.z, pb.x, pb.y, pb.z, pc.x, pc.y, pc.z);
-            std::abort();
-          }
           points_.push_back(P);
           ++stats_.new_points;
         }
