@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "cli_util.hpp"
+#include "tetfront/mesh/atomic_file.hpp"
 #include "tetfront/mesh/certificate.hpp"
 #include "tetfront/mesh/io.hpp"
 #include "tetfront/mesh/surface_check.hpp"
@@ -19,12 +20,17 @@ int mesh(const Args& args) {
       "Meshes the volume bounded by the surface IN and writes the tet mesh to OUT (.mesh, .vtu,\n"
       "or .msh, by extension). The surface must pass `tetfront info`; the result must pass the\n"
       "certificate, or nothing is written.\n\noptions");
-  std::string out, mesher = "cgal-mesh3", config;
+  std::string out, mesher = "cgal-mesh3", config, leftover, stats;
+  double coarsening = 0;
   opts.add_options()("help,h", "show this help")("output,o", po::value(&out)->required(),
                                                   "output mesh file")(
       "mesher,m", po::value(&mesher)->default_value(mesher),
-      "volume mesher strategy (today: cgal-mesh3, which remeshes the surface)")(
+      "volume mesher strategy: cgal-mesh3 (remeshes the surface) or aft (keeps it; may leave a front)")(
       "config,c", po::value(&config), "TOML file with a [mesher] table of options")(
+      "coarsening,k", po::value(&coarsening), "aft: the coarsening factor k >= 1")(
+      "leftover", po::value(&leftover),
+      "aft: write the front it could not mesh (OFF; empty when closed) and accept a partial mesh")(
+      "stats", po::value(&stats), "write the mesher's statistics as JSON")(
       "quiet,q", "print nothing but errors");
   po::options_description hidden;
   hidden.add_options()("input", po::value<std::string>()->required(), "surface file");
@@ -35,7 +41,9 @@ int mesh(const Args& args) {
   const bool quiet = vm.count("quiet") > 0;
   const std::string in = vm["input"].as<std::string>();
   format_of(out);  // an unknown output format fails before any work
-  const VolumeStage stage = load_mesher(config, mesher);
+  std::vector<std::pair<std::string, ParamValue>> overrides;
+  if (vm.count("coarsening")) overrides.emplace_back("coarsening", ParamValue{coarsening});
+  const VolumeStage stage = load_mesher(config, mesher, overrides);
   const TriangleSoup surface = read_surface(in);
   const SurfaceReport r = check_surface(surface);
   if (!r.valid()) {
@@ -51,18 +59,29 @@ int mesh(const Args& args) {
   const Certificate c = result.surface_kept
                             ? certify_partial(result.mesh, result.leftover, surface)
                             : certify(result.mesh, boundary_of(result.mesh));
-  if (!c.valid || !result.leftover.triangles.empty()) {
+  const bool partial_ok = !leftover.empty();
+  if (!c.valid || (!result.leftover.triangles.empty() && !partial_ok)) {
     std::fprintf(stderr, "tetfront mesh: the %s result is not a valid mesh of %s; nothing written\n",
                  mesher.c_str(), in.c_str());
     for (const auto& p : c.problems) std::fprintf(stderr, "  %s\n", p.c_str());
     if (!result.leftover.triangles.empty())
-      std::fprintf(stderr, "  %zu front faces left unmeshed\n", result.leftover.triangles.size());
+      std::fprintf(stderr, "  %zu front faces left unmeshed (--leftover FILE accepts a partial mesh)\n",
+                   result.leftover.triangles.size());
     return 1;
   }
   write_volume(out, result.mesh);
+  if (partial_ok) write_surface(leftover, result.leftover);
+  if (!stats.empty())
+    write_file_atomically(stats, [&](std::ostream& os) {
+      os << "{\n  \"mesher\": \"" << mesher << "\",\n  \"seconds\": " << secs;
+      os.precision(17);
+      for (const auto& [k, v] : result.stats) os << ",\n  \"" << k << "\": " << v;
+      os << "\n}\n";
+    });
   if (!quiet) {
-    std::printf("%s: %zu tets in %.3g s (%s%s)\n", out.c_str(), result.mesh.tets.size(), secs,
-                mesher.c_str(), result.surface_kept ? "" : ", surface remeshed");
+    std::printf("%s: %zu tets in %.3g s (%s%s), %zu front faces left\n", out.c_str(),
+                result.mesh.tets.size(), secs, mesher.c_str(),
+                result.surface_kept ? "" : ", surface remeshed", result.leftover.triangles.size());
     print_quality(quality_report(result.mesh));
   }
   return 0;

@@ -56,40 +56,47 @@ def check(cond, what):
         raise AssertionError(what)
 
 
-def check_file(path, ref, volume, labels_key, shared_vertices=True):
+def check_file(path, ref, volume, labels_key, shared_vertices=True, ordered=True):
+    """`ordered`: the cells come in the reference order. Not for Gmsh files: tetfront writes one
+    element block per label and keeps the order in the element tags, which meshio drops; there
+    the (cell, label) pairs are compared as sets."""
     mesh = meshio.read(path)
     pts = ref["points"] if volume else ref["points"][:8]
     tris = ref["triangles"]
     if shared_vertices:
         check(bits_equal(mesh.points, pts), "points differ: " + differences(mesh.points, pts))
-        check(np.array_equal(cells(mesh, "triangle"), tris), "triangles differ")
     else:  # STL: meshio merges corners itself; compare the corners' coordinates
         got = mesh.points[cells(mesh, "triangle")]
         check(bits_equal(got, pts[tris]), "triangle corners differ")
+    kinds = [("triangle", tris, "labels", "boundary_label")]
     if volume:
-        check(np.array_equal(cells(mesh, "tetra"), ref["tets"]), "tetrahedra differ")
-    if labels_key is None:
-        return
+        kinds.append(("tetra", ref["tets"], "regions", "region"))
+    for cell_type, want_cells, ref_key, vtu_name in kinds:
+        got_cells = cells(mesh, cell_type)
+        name = vtu_name if labels_key == "vtu" else labels_key
+        got_labels = None if name is None else cell_data(mesh, name, cell_type)
+        want_labels = ref[ref_key]
+        if not shared_vertices:
+            continue  # corners compared above; STL has no labels
+        if ordered:
+            check(np.array_equal(got_cells, want_cells), f"{cell_type} cells differ")
+            if got_labels is not None:
+                check(np.array_equal(got_labels, want_labels), f"{name} of the {cell_type} cells differs")
+        else:
+            pairs = lambda c, l: sorted((tuple(int(x) for x in row), int(lab)) for row, lab in zip(c, l))
+            check(len(got_cells) == len(want_cells), f"{len(got_cells)} {cell_type} cells, want {len(want_cells)}")
+            check(pairs(got_cells, got_labels) == pairs(want_cells, want_labels),
+                  f"{cell_type} cells or their {name} differ")
     if labels_key == "vtu":
-        check(np.array_equal(cell_data(mesh, "boundary_label", "triangle"), ref["labels"]),
-              "boundary_label of the triangles differs")
         if volume:
             check(np.array_equal(cell_data(mesh, "boundary_label", "tetra"),
                                  np.full(len(ref["tets"]), -1)), "boundary_label of tets is not -1")
-            check(np.array_equal(cell_data(mesh, "region", "tetra"), ref["regions"]),
-                  "region of the tets differs")
             check(np.array_equal(cell_data(mesh, "region", "triangle"),
                                  np.full(len(tris), -1)), "region of triangles is not -1")
             check(bits_equal(cell_data(mesh, "quality", "tetra"), ref["quality"]),
                   "quality differs")
             check(bits_equal(cell_data(mesh, "quality", "triangle"), np.zeros(len(tris))),
                   "quality of triangles is not 0")
-        return
-    check(np.array_equal(cell_data(mesh, labels_key, "triangle"), ref["labels"]),
-          f"{labels_key} of the triangles differs")
-    if volume:
-        check(np.array_equal(cell_data(mesh, labels_key, "tetra"), ref["regions"]),
-              f"{labels_key} of the tetrahedra differs")
 
 
 def main():
@@ -105,21 +112,21 @@ def main():
         "triangles": np.array(raw["triangles"], dtype=int),
         "labels": np.array(raw["labels"], dtype=int),
     }
-    cases = [
-        ("cube.mesh", True, "medit:ref", True),
-        ("cube.msh", True, "gmsh:physical", True),
-        ("cube.vtu", True, "vtu", True),
-        ("surface.off", False, None, True),
-        ("surface.stl", False, None, False),
-        ("surface.obj", False, None, True),
-        ("surface.mesh", False, "medit:ref", True),
-        ("surface.msh", False, "gmsh:physical", True),
-        ("surface.vtu", False, "vtu", True),
+    cases = [  # file, volume, label array, shared vertices, cells in order
+        ("cube.mesh", True, "medit:ref", True, True),
+        ("cube.msh", True, "gmsh:physical", True, False),
+        ("cube.vtu", True, "vtu", True, True),
+        ("surface.off", False, None, True, True),
+        ("surface.stl", False, None, False, True),
+        ("surface.obj", False, None, True, True),
+        ("surface.mesh", False, "medit:ref", True, True),
+        ("surface.msh", False, "gmsh:physical", True, False),
+        ("surface.vtu", False, "vtu", True, True),
     ]
     failed = 0
-    for name, volume, labels, shared in cases:
+    for name, volume, labels, shared, ordered in cases:
         try:
-            check_file(d / name, ref, volume, labels, shared)
+            check_file(d / name, ref, volume, labels, shared, ordered)
             print(f"ok      {name}")
         except Exception as e:  # report every file, then fail
             failed += 1

@@ -99,7 +99,9 @@ void expect_same_soup(const TriangleSoup& got, const std::vector<Point3>& points
   for (std::size_t t = 0; t < tris.size(); ++t) {
     for (int j = 0; j < 3; ++j) {
       ASSERT_LT(got.triangles[t].v[j].index(), got.points.size());
-      if (same_indices) EXPECT_EQ(got.triangles[t].v[j], tris[t].v[j]) << "triangle " << t;
+      if (same_indices) {
+        EXPECT_EQ(got.triangles[t].v[j], tris[t].v[j]) << "triangle " << t;
+      }
       EXPECT_TRUE(same_bits(got.point(got.triangles[t].v[j]), points[tris[t].v[j].index()]))
           << "triangle " << t << " corner " << j;
     }
@@ -215,7 +217,7 @@ INSTANTIATE_TEST_SUITE_P(Formats, IoRoundTripSurface,
                                            SurfaceFormat{".msh", true, true},
                                            SurfaceFormat{".frt", true, true},
                                            SurfaceFormat{".front", true, true}),
-                         [](const auto& info) { return std::string(info.param.ext + 1); });
+                         [](const auto& p) { return std::string(p.param.ext + 1); });
 
 class IoRoundTripVolume : public ::testing::TestWithParam<const char*> {};
 
@@ -233,7 +235,7 @@ TEST_P(IoRoundTripVolume, CoordinatesRegionsAndBoundaryLabels) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, IoRoundTripVolume, ::testing::Values(".mesh", ".msh"),
-                         [](const auto& info) { return std::string(info.param + 1); });
+                         [](const auto& p) { return std::string(p.param + 1); });
 
 TEST(IoWrite, VtuHoldsTetsTrianglesAndCellData) {
   TempDir dir;
@@ -313,8 +315,8 @@ INSTANTIATE_TEST_SUITE_P(
                       GoodFile{"meshio_cube_binary.ply", true, 0, false},
                       GoodFile{"meshio_cube.mesh", true, 1, false},
                       GoodFile{"meshio_cube.msh", true, 3, false}),  // no $Entities: entity tag
-    [](const auto& info) {
-      std::string n = info.param.name;
+    [](const auto& p) {
+      std::string n = p.param.name;
       std::replace(n.begin(), n.end(), '.', '_');
       return n;
     });
@@ -402,7 +404,9 @@ TEST(IoReadBad, EachFileGivesItsIoError) {
       EXPECT_NE(what.find(b.message), std::string::npos) << what << "\n  want: " << b.message;
       if (b.line != "-") {
         EXPECT_EQ(e.line, std::stol(b.line)) << what;
-        if (e.line > 0) EXPECT_NE(what.find(b.name + ":" + b.line + ": "), std::string::npos) << what;
+        if (e.line > 0) {
+          EXPECT_NE(what.find(b.name + ":" + b.line + ": "), std::string::npos) << what;
+        }
       }
     }
   }

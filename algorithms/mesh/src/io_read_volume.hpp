@@ -114,13 +114,32 @@ inline MeshData read_medit(const std::filesystem::path& file, std::string_view d
 // A triangle's or tet's label is the first physical tag of its entity, or the entity tag when the
 // entity has none. Where a physical group is named "boundary_<n>" (2D) or "region_<n>" (3D) --
 // the names write_surface / write_volume give -- its label is n, so labels that are not valid
-// physical tags (0, negative) survive a round trip.
+// physical tags (0, negative) survive a round trip. Elements come out in the order of their
+// element tags. Points (type 15) and lines (1, 8) are skipped; other element types are refused.
 
 inline void expect_msh_end(Cursor& c, std::string_view section) {
   const std::string want = "$End" + std::string(section);
   const auto t = c.token(want);
   if (t != want)
     c.fail("expected " + want + ", got " + shown(t) + " (does the section header count match?)");
+}
+
+template <class T>
+void order_by_tag(const std::vector<std::int64_t>& tags, std::vector<T>& items,
+                  std::vector<int>* labels = nullptr) {
+  if (std::is_sorted(tags.begin(), tags.end())) return;
+  std::vector<std::uint32_t> perm(tags.size());
+  for (std::size_t i = 0; i < perm.size(); ++i) perm[i] = static_cast<std::uint32_t>(i);
+  std::stable_sort(perm.begin(), perm.end(), [&](auto a, auto b) { return tags[a] < tags[b]; });
+  std::vector<T> sorted;
+  sorted.reserve(items.size());
+  for (auto i : perm) sorted.push_back(items[i]);
+  items = std::move(sorted);
+  if (labels == nullptr) return;
+  std::vector<int> l;
+  l.reserve(labels->size());
+  for (auto i : perm) l.push_back((*labels)[i]);
+  *labels = std::move(l);
 }
 
 inline MeshData read_msh(const std::filesystem::path& file, std::string_view data) {
@@ -141,6 +160,7 @@ inline MeshData read_msh(const std::filesystem::path& file, std::string_view dat
   std::array<TagMap, 4> entity_physical;       // per dimension: entity tag -> first physical tag
   std::map<std::pair<int, int>, int> named;   // (dim, physical tag) -> label from its name
   std::unordered_map<std::int64_t, std::uint32_t> node;  // node tag -> index
+  std::vector<std::int64_t> triangle_tags, tet_tags;      // element tags, to order by
   bool nodes_seen = false, elements_seen = false;
   MeshData m;
   const auto int_min = std::numeric_limits<int>::min(), int_max = std::numeric_limits<int>::max();
@@ -259,11 +279,15 @@ inline MeshData read_msh(const std::filesystem::path& file, std::string_view dat
           const auto nm = named.find({dim, e->second});
           label = nm != named.end() ? nm->second : e->second;
         }
-        if (type == 2) c.reserve(m.triangles, n, 8);
+        if (type == 2) {
+          c.reserve(m.triangles, n, 8);
+          c.reserve(triangle_tags, n, 8);
+        }
         if (type == 4) {
           m.has_tets = true;
           c.reserve(m.tets, n, 10);
           c.reserve(m.regions, n, 10);
+          c.reserve(tet_tags, n, 10);
         }
         std::array<VertexId, 4> v{};
         for (std::size_t i = 0; i < n; ++i, ++p.done) {
@@ -277,10 +301,14 @@ inline MeshData read_msh(const std::filesystem::path& file, std::string_view dat
                      ", which is not in $Nodes");
             v[j] = VertexId(it->second);
           }
-          if (type == 2) m.triangles.push_back(Triangle{{v[0], v[1], v[2]}, label});
+          if (type == 2) {
+            m.triangles.push_back(Triangle{{v[0], v[1], v[2]}, label});
+            triangle_tags.push_back(tag);
+          }
           if (type == 4) {
             m.tets.push_back(v);
             m.regions.push_back(label);
+            tet_tags.push_back(tag);
           }
         }
         read += n;
@@ -304,6 +332,10 @@ inline MeshData read_msh(const std::filesystem::path& file, std::string_view dat
       c.fail("expected a section such as $Nodes or $Elements, got " + shown(s));
     }
   }
+  // Elements in the order of their tags (file order when the tags increase, as gmsh writes
+  // them): the writer groups elements by label and keeps their order in the tags.
+  order_by_tag(triangle_tags, m.triangles);
+  order_by_tag(tet_tags, m.tets, &m.regions);
   return m;
 }
 

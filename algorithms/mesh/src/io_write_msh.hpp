@@ -65,29 +65,23 @@ inline void write_msh_bbox(Out& o, const MshGroup& g) {
   o << g.lo.x << ' ' << g.lo.y << ' ' << g.lo.z << ' ' << g.hi.x << ' ' << g.hi.y << ' ' << g.hi.z;
 }
 
-/// Element blocks: one per run of consecutive elements with the same group, so the elements
-/// keep their order through a round trip.
+/// One element block per group. The element tag is the element's place in the mesh (plus
+/// `first_tag`), and the reader orders elements by tag: grouping keeps the blocks few (one per
+/// label, as meshio and gmsh like them) without losing the order of the elements.
 template <class Nodes>
-void write_msh_blocks(Out& o, int dim, int type, const MshGroups& g, std::size_t& tag,
+void write_msh_blocks(Out& o, int dim, int type, const MshGroups& g, std::size_t first_tag,
                       Nodes nodes_of) {
-  const std::size_t n = g.group.size();
-  for (std::size_t b = 0; b < n;) {
-    std::size_t e = b;
-    while (e < n && g.group[e] == g.group[b]) ++e;
-    o << dim << ' ' << g.group[b] + 1 << ' ' << type << ' ' << e - b << '\n';
-    for (std::size_t i = b; i < e; ++i) {
-      o << ++tag;
+  std::vector<std::vector<std::uint32_t>> members(g.groups.size());
+  for (std::size_t i = 0; i < g.group.size(); ++i)
+    members[g.group[i]].push_back(static_cast<std::uint32_t>(i));
+  for (std::size_t b = 0; b < members.size(); ++b) {
+    o << dim << ' ' << b + 1 << ' ' << type << ' ' << members[b].size() << '\n';
+    for (const std::uint32_t i : members[b]) {
+      o << first_tag + i;
       for (VertexId v : nodes_of(i)) o << ' ' << v.value + 1ull;
       o << '\n';
     }
-    b = e;
   }
-}
-
-inline std::size_t msh_runs(const MshGroups& g) {
-  std::size_t runs = 0;
-  for (std::size_t i = 0; i < g.group.size(); ++i) runs += i == 0 || g.group[i] != g.group[i - 1];
-  return runs;
 }
 
 inline void write_msh(Out& o, const MeshView& m) {
@@ -138,11 +132,10 @@ inline void write_msh(Out& o, const MeshView& m) {
   o << "$EndNodes\n";
 
   const std::size_t total = m.triangles.size() + m.tets.size();
-  o << "$Elements\n" << msh_runs(tri) + msh_runs(tet) << ' ' << total << ' '
+  o << "$Elements\n" << tri.groups.size() + tet.groups.size() << ' ' << total << ' '
     << (total == 0 ? 0 : 1) << ' ' << total << '\n';
-  std::size_t tag = 0;
-  write_msh_blocks(o, 2, 2, tri, tag, [&](std::size_t i) { return m.triangles[i].v; });
-  write_msh_blocks(o, 3, 4, tet, tag, [&](std::size_t i) { return m.tets[i]; });
+  write_msh_blocks(o, 2, 2, tri, 1, [&](std::size_t i) { return m.triangles[i].v; });
+  write_msh_blocks(o, 3, 4, tet, 1 + m.triangles.size(), [&](std::size_t i) { return m.tets[i]; });
   o << "$EndElements\n";
 }
 

@@ -87,17 +87,25 @@ Params single_params(const StageTable& st, const std::string& base_dir) {
 
 }  // namespace
 
-VolumeStage load_mesher(const std::filesystem::path& file, const std::string& strategy) {
-  if (file.empty()) return make_volume_mesher(strategy, Params("command line"), "command line");
+VolumeStage load_mesher(const std::filesystem::path& file, const std::string& strategy,
+                        const std::vector<std::pair<std::string, ParamValue>>& overrides) {
+  auto with_overrides = [&](Params p) {
+    for (const auto& [k, v] : overrides) p.set(k, v, "command line option for '" + k + "'");
+    return p;
+  };
+  if (file.empty())
+    return make_volume_mesher(strategy, with_overrides(Params("command line")), "command line");
   std::string text;
   const toml::table root = parse_file(file, text);
   for (const auto& [k, v] : root)
     if (k.str() != "mesher")
       throw ConfigError(at(file, v.source()) + ": unknown key '" + std::string(k.str()) +
                         "' (a mesher config holds a [mesher] table)");
-  if (!root.get("mesher")) return make_volume_mesher(strategy, Params(file.string()), file.string());
+  if (!root.get("mesher"))
+    return make_volume_mesher(strategy, with_overrides(Params(file.string())), file.string());
   StageTable st = read_stage(file, root, "mesher", strategy);
-  return make_volume_mesher(st.strategy, single_params(st, file.parent_path().string()), st.where);
+  return make_volume_mesher(st.strategy, with_overrides(single_params(st, file.parent_path().string())),
+                            st.where);
 }
 
 

@@ -18,6 +18,28 @@ int FaceOctree::level_of(double radius) const {
   return std::min(n, max_level_);
 }
 
+namespace {
+int child_index(const Point3& c, const Point3& lo, double half) {
+  // Clamp to the root cell: a centre on or past the boundary goes to the nearest child.
+  return (c.x >= lo.x + half ? 1 : 0) | (c.y >= lo.y + half ? 2 : 0) | (c.z >= lo.z + half ? 4 : 0);
+}
+}  // namespace
+
+void FaceOctree::count_path(const Point3& centre, int level, int delta) {
+  std::uint32_t n = 0;
+  Point3 lo = lo_;
+  double size = H_;
+  for (int l = 0;; ++l) {
+    nodes_[n].subtree += delta;
+    if (l == level) return;
+    const double half = size / 2;
+    const int i = child_index(centre, lo, half);
+    n = nodes_[n].child[i];
+    lo = {lo.x + (i & 1 ? half : 0), lo.y + (i & 2 ? half : 0), lo.z + (i & 4 ? half : 0)};
+    size = half;
+  }
+}
+
 void FaceOctree::insert(std::uint32_t face, const Point3& centre, double radius) {
   if (face >= where_.size()) where_.resize(face + 1);
   const int level = level_of(radius);
@@ -26,9 +48,7 @@ void FaceOctree::insert(std::uint32_t face, const Point3& centre, double radius)
   double size = H_;
   for (int l = 0; l < level; ++l) {
     const double half = size / 2;
-    // Clamp to the root cell: a centre on or past the boundary goes to the nearest child.
-    const int i = (centre.x >= lo.x + half ? 1 : 0) | (centre.y >= lo.y + half ? 2 : 0) |
-                  (centre.z >= lo.z + half ? 4 : 0);
+    const int i = child_index(centre, lo, half);
     if (nodes_[n].child[i] == kNone) {
       nodes_[n].child[i] = static_cast<std::uint32_t>(nodes_.size());
       nodes_.emplace_back();
@@ -42,7 +62,9 @@ void FaceOctree::insert(std::uint32_t face, const Point3& centre, double radius)
   e.slot = static_cast<std::uint32_t>(nodes_[n].faces.size());
   e.centre = centre;
   e.radius = radius;
+  e.level = static_cast<std::uint32_t>(level);
   nodes_[n].faces.push_back(face);
+  count_path(centre, level, +1);
   ++size_;
 }
 
@@ -53,6 +75,7 @@ void FaceOctree::remove(std::uint32_t face) {
   list[e.slot] = last;
   where_[last].slot = e.slot;
   list.pop_back();
+  count_path(e.centre, static_cast<int>(e.level), -1);
   e.node = kNone;
   --size_;
 }

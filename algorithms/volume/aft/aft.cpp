@@ -3,6 +3,7 @@
 #include "tetfront/volume/aft.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -72,14 +73,17 @@ class Aft {
   VolumeResult run() {
     const auto t0 = Clock::now();
     std::size_t added_in_round = 0;
+    threshold_ = std::max(o_.min_quality, o_.first_round_quality);
     for (;;) {
       const std::uint32_t f = front_.pop_smallest();
       if (f == FrontState::kNone) {
-        if (front_.alive() == 0 || added_in_round == 0 ||
+        const bool can_relax = threshold_ > o_.min_quality;
+        if (front_.alive() == 0 || (added_in_round == 0 && !can_relax) ||
             static_cast<int>(stats_.rounds) + 1 >= o_.max_rounds)
           break;
         ++stats_.rounds;
         added_in_round = 0;
+        threshold_ = std::max(o_.min_quality, threshold_ * o_.relax);
         front_.new_round();
         continue;
       }
@@ -143,6 +147,7 @@ class Aft {
 
     near_.clear();
     candidates_.clear();
+    const std::uint32_t stamp = static_cast<std::uint32_t>(stats_.steps);
     {
       Timer t(o_.profile, stats_.t_octree);
       front_.octree().query(C, reach, [&](std::uint32_t g) {
@@ -154,9 +159,10 @@ class Aft {
           if (v == a || v == b || v == c) continue;
           const Point3& p = points_[v];
           if (dist2(C, p) > reach * reach) continue;
-          bool seen = false;
-          for (const Candidate& k : candidates_) seen |= k.v == v;
-          if (!seen) candidates_.push_back({v, dist2(P, p), 0});
+          if (v >= seen_.size()) seen_.resize(points_.size() + 1, 0);
+          if (seen_[v] == stamp) continue;
+          seen_[v] = stamp;
+          candidates_.push_back({v, dist2(P, p), 0});
         }
     }
     stats_.near_faces += near_.size();
@@ -201,7 +207,7 @@ class Aft {
       ++stats_.rejected_orientation;
       return false;
     }
-    if (quality(pa, pc, pb, pd) < o_.min_quality) {
+    if (quality(pa, pc, pb, pd) < threshold_) {
       ++stats_.rejected_quality;
       return false;
     }
@@ -224,10 +230,20 @@ class Aft {
       double R2 = 0;
       for (const Point3* p : {&pa, &pb, &pc, &pd}) R2 = std::max(R2, dist2(C, *p));
       const double R = std::sqrt(R2);
+      const Point3 lo{std::min({pa.x, pb.x, pc.x, pd.x}), std::min({pa.y, pb.y, pc.y, pd.y}),
+                      std::min({pa.z, pb.z, pc.z, pd.z})};
+      const Point3 hi{std::max({pa.x, pb.x, pc.x, pd.x}), std::max({pa.y, pb.y, pc.y, pd.y}),
+                      std::max({pa.z, pb.z, pc.z, pd.z})};
       for (std::uint32_t g : near_) {
         const aft::FaceRec& fg = front_.face(g);
         const double lim = R + fg.radius;
         if (dist2(C, fg.centre) > lim * lim) continue;  // the balls are apart
+        // Disjoint bounding boxes (exact comparisons of the coordinates): no contact at all.
+        const Point3 &x0 = points_[fg.v[0]], &x1 = points_[fg.v[1]], &x2 = points_[fg.v[2]];
+        if (std::max({x0.x, x1.x, x2.x}) < lo.x || std::min({x0.x, x1.x, x2.x}) > hi.x ||
+            std::max({x0.y, x1.y, x2.y}) < lo.y || std::min({x0.y, x1.y, x2.y}) > hi.y ||
+            std::max({x0.z, x1.z, x2.z}) < lo.z || std::min({x0.z, x1.z, x2.z}) > hi.z)
+          continue;
         ++stats_.conflict_tests;
         const Vertex x = vertex(fg.v[0], points_[fg.v[0]]), y = vertex(fg.v[1], points_[fg.v[1]]),
                      z = vertex(fg.v[2], points_[fg.v[2]]);
@@ -373,6 +389,8 @@ class Aft {
   Stats stats_;
   double min_cos_dihedral_ = 1;
   double rho_ = 0;
+  double threshold_ = 0;            ///< the quality this round demands
+  std::vector<std::uint32_t> seen_;  ///< per vertex, the step that last listed it as a candidate
   std::vector<std::uint32_t> near_;
   std::vector<Candidate> candidates_;
 };

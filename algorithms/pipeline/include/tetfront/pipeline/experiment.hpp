@@ -45,8 +45,10 @@ struct Experiment {
 Experiment load_experiment(const std::filesystem::path& file);
 
 /// A volume mesher from a config file holding only a [mesher] table (its 'strategy' optional,
-/// default `strategy`); with an empty path, `strategy` with its defaults.
-VolumeStage load_mesher(const std::filesystem::path& file, const std::string& strategy);
+/// default `strategy`); with an empty path, `strategy` with its defaults. `overrides` (from the
+/// command line) replace the file's values.
+VolumeStage load_mesher(const std::filesystem::path& file, const std::string& strategy,
+                        const std::vector<std::pair<std::string, ParamValue>>& overrides = {});
 
 struct RunRecord {
   std::size_t n_faces = 0;            ///< input surface triangles

@@ -40,10 +40,12 @@ class FaceOctree {
   struct Node {
     std::array<std::uint32_t, 8> child;
     std::vector<std::uint32_t> faces;
+    std::uint32_t subtree = 0;  ///< faces in this node and below: empty subtrees are skipped
     Node() { child.fill(kNone); }
   };
   struct Entry {
     std::uint32_t node = kNone, slot = 0;
+    std::uint32_t level = 0;
     Point3 centre{};
     double radius = 0;
   };
@@ -61,6 +63,7 @@ class FaceOctree {
     const double reach = r + size;
     if (dx * dx + dy * dy + dz * dz > reach * reach) return;
     const Node& node = nodes_[n];
+    if (node.subtree == 0) return;
     for (std::uint32_t f : node.faces) {
       const Entry& e = where_[f];
       const double ex = e.centre.x - x.x, ey = e.centre.y - x.y, ez = e.centre.z - x.z;
@@ -68,13 +71,18 @@ class FaceOctree {
       if (ex * ex + ey * ey + ez * ez <= lim * lim) visit(f);
     }
     const double half = size / 2;
+    if (node.subtree == node.faces.size()) return;
     for (int i = 0; i < 8; ++i) {
-      if (node.child[i] == kNone) continue;
+      if (node.child[i] == kNone || nodes_[node.child[i]].subtree == 0) continue;
       const Point3 clo{lo.x + (i & 1 ? half : 0), lo.y + (i & 2 ? half : 0),
                        lo.z + (i & 4 ? half : 0)};
       query_node(node.child[i], clo, half, x, r, visit);
     }
   }
+
+  /// Adds delta to the subtree counts on the path from the root to the cell of `centre` at
+  /// `level`.
+  void count_path(const Point3& centre, int level, int delta);
 
   Point3 lo_;
   double H_;

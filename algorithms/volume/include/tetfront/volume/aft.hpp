@@ -11,7 +11,7 @@
 // below `min_front_dihedral_deg`. The front is then updated: faces of the new tet that are in
 // the front leave it, the others enter it inverted. A face with no suitable tet is marked
 // visited; when every face is visited the marks are cleared and another round starts, until the
-// front is empty or a whole round adds nothing.
+// front is empty or a whole round at the lowest quality threshold adds nothing.
 #pragma once
 
 #include "tetfront/kernel/intersection.hpp"
@@ -38,7 +38,11 @@ struct AftOptions {
   PolicyKind predicates = PolicyKind::Exact;
   SizeField size;
   CandidateOrder order = CandidateOrder::Distance;
-  double min_quality = 1e-3;            ///< reject tets of lower q_T (degenerate)
+  double min_quality = 1e-3;            ///< never accept tets of lower q_T (degenerate)
+  /// The quality demanded in the first round; each round that follows demands `relax` times
+  /// less, down to min_quality (good tets first leave a better front for the hard places).
+  double first_round_quality = 0.1;
+  double relax = 0.3;
   double vicinity = 0.5;                ///< finiteness rule, as a fraction of h
   double search_radius = 1.6;           ///< candidates within this factor of the tet's radius
   double min_front_dihedral_deg = 8;    ///< front check against acute front dihedral angles
