@@ -32,5 +32,6 @@ gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900
 add_test(NAME cli.run_smoke
          COMMAND tetfront run ${PROJECT_SOURCE_DIR}/experiments/configs/smoke.toml --quiet
                  --out ${CMAKE_BINARY_DIR}/test-results/smoke)
-add_test(NAME cli.unknown_command COMMAND tetfront frobnicate)
-set_tests_properties(cli.unknown_command PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.commands
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.sh $<TARGET_FILE:tetfront>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/io ${CMAKE_BINARY_DIR}/test-results/cli)

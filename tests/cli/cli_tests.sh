@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# The command line, end to end: verdicts, exit codes, and no output file on failure.
+# usage: cli_tests.sh TETFRONT DATA_DIR WORK_DIR
+set -u
+tetfront=$1 data=$2 work=$3
+rm -rf "$work" && mkdir -p "$work"
+failures=0 passed=0
+expect() {  # expect STATUS DESCRIPTION -- COMMAND...
+  local want=$1 what=$2; shift 3
+  "$@" >"$work/out.txt" 2>"$work/err.txt"
+  local got=$?
+  if [ "$got" -ne "$want" ]; then
+    echo "FAIL: $what: exit $got, expected $want"; sed 's/^/  | /' "$work/err.txt" | head -5
+    failures=$((failures + 1))
+  else
+    passed=$((passed + 1))
+  fi
+}
+no_file() {
+  if [ -e "$1" ]; then echo "FAIL: $2: $1 was written"; failures=$((failures + 1)); else passed=$((passed + 1)); fi
+}
+has() {
+  if grep -q "$2" "$work/$1"; then passed=$((passed + 1)); else
+    echo "FAIL: expected '$2' in $1:"; sed 's/^/  | /' "$work/$1" | head -5; failures=$((failures + 1)); fi
+}
+
+# A good closed surface passes info; meshing it writes a mesh that check certifies.
+expect 0 "info on a closed cube" -- "$tetfront" info "$data/good/cube.off"
+has out.txt "valid"
+expect 0 "mesh a cube with aft" -- "$tetfront" mesh "$data/good/cube.off" -o "$work/cube.mesh" --mesher aft --leftover "$work/left.off" --stats "$work/stats.json"
+expect 0 "check the aft mesh against its surface" -- "$tetfront" check "$work/cube.mesh" --surface "$data/good/cube.off"
+expect 0 "mesh a cube with cgal-mesh3 into VTU" -- "$tetfront" mesh "$data/good/cube.off" -o "$work/cube.vtu"
+has out.txt "tets"
+
+# An open surface (one triangle removed): info says why, mesh refuses and writes nothing.
+printf 'OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n' > "$work/open.off"
+expect 1 "info on an open surface" -- "$tetfront" info "$work/open.off"
+has out.txt "BoundaryEdge"
+expect 1 "mesh refuses an open surface" -- "$tetfront" mesh "$work/open.off" -o "$work/open.mesh"
+no_file "$work/open.mesh" "mesh of an open surface"
+has err.txt "cannot be meshed"
+
+# A malformed file: the error names the file and line; no output.
+expect 1 "a truncated file" -- "$tetfront" mesh "$data/bad/off_short_vertex.off" -o "$work/bad.mesh"
+has err.txt "off_short_vertex.off:4"
+no_file "$work/bad.mesh" "mesh of a malformed file"
+
+# A broken mesh fails the check: one tet inverted.
+awk 'BEGIN{t=0} /^Tetrahedra/{t=1; print; getline; print; getline; split($0,a," "); print a[2], a[1], a[3], a[4], a[5]; next} {print}' "$work/cube.mesh" > "$work/inverted.mesh"
+expect 1 "check an inverted tet" -- "$tetfront" check "$work/inverted.mesh" --surface "$data/good/cube.off"
+has out.txt "INVALID"
+
+# Unknown options, commands and output formats are errors.
+expect 2 "an unknown command" -- "$tetfront" frobnicate
+expect 1 "an unknown option" -- "$tetfront" info --frob "$data/good/cube.off"
+expect 1 "an unknown output format" -- "$tetfront" mesh "$data/good/cube.off" -o "$work/cube.xyz"
+no_file "$work/cube.xyz" "unknown output format"
+
+echo "$passed passed, $failures failed"
+[ "$failures" -eq 0 ]
