@@ -79,9 +79,9 @@ int mesh(const Args& args) {
       os << "\n}\n";
     });
   if (!quiet) {
-    std::printf("%s: %zu tets in %.3g s (%s%s), %zu front faces left\n", out.c_str(),
-                result.mesh.tets.size(), secs, mesher.c_str(),
-                result.surface_kept ? "" : ", surface remeshed", result.leftover.triangles.size());
+    std::printf("%s: %zu tets in %.3g s%s, %zu front faces left\n", out.c_str(),
+                result.mesh.tets.size(), secs, result.surface_kept ? "" : " (surface remeshed)",
+                result.leftover.triangles.size());
     print_quality(quality_report(result.mesh));
   }
   return 0;

@@ -38,7 +38,7 @@ void write_atomically(const std::filesystem::path& file, Body&& body) {
   for (int attempt = 0; attempt < 16 && f == nullptr; ++attempt) {
     char suffix[32];
     std::snprintf(suffix, sizeof suffix, ".tmp-%08x%08x", rd(), rd());
-    // Built with append, not "." + name: GCC 12 gives a false -Wrestrict on that (PR 105329).
+    // Built with append, not "." + name: GCC 12 warns (falsely, -Wrestrict) on that.
     std::string name(1, '.');
     name.append(file.filename().string()).append(suffix);
     tmp = dir / name;

@@ -60,10 +60,8 @@ void FaceOctree::insert(std::uint32_t face, const Point3& centre, double radius)
   Entry& e = where_[face];
   e.node = n;
   e.slot = static_cast<std::uint32_t>(nodes_[n].faces.size());
-  e.centre = centre;
-  e.radius = radius;
   e.level = static_cast<std::uint32_t>(level);
-  nodes_[n].faces.push_back(face);
+  nodes_[n].faces.push_back({centre, radius, face});
   count_path(centre, level, +1);
   ++size_;
 }
@@ -71,11 +69,11 @@ void FaceOctree::insert(std::uint32_t face, const Point3& centre, double radius)
 void FaceOctree::remove(std::uint32_t face) {
   Entry& e = where_[face];
   auto& list = nodes_[e.node].faces;
-  const std::uint32_t last = list.back();
-  list[e.slot] = last;
-  where_[last].slot = e.slot;
+  const Point3 centre = list[e.slot].centre;
+  list[e.slot] = list.back();
+  where_[list[e.slot].face].slot = e.slot;
   list.pop_back();
-  count_path(e.centre, static_cast<int>(e.level), -1);
+  count_path(centre, static_cast<int>(e.level), -1);
   e.node = kNone;
   --size_;
 }

@@ -68,6 +68,9 @@ class Aft {
     for (const Triangle& t : input.triangles)
       for (int i = 0; i < 3; ++i)
         rho_ = std::min(rho_, std::sqrt(dist2(points_[t.v[i].index()], points_[t.v[(i + 1) % 3].index()])));
+    // Small cavities left at the end may need a point nearer than rho to their vertices; a
+    // smaller bound still bounds the number of points, so the method still ends.
+    closing_rho_ = rho_;
   }
 
   VolumeResult run() {
@@ -77,11 +80,13 @@ class Aft {
     for (;;) {
       const std::uint32_t f = front_.pop_smallest();
       if (f == FrontState::kNone) {
-        const bool can_relax = threshold_ > o_.min_quality;
+        const bool can_relax = threshold_ > o_.min_quality || !closing_;
         if (front_.alive() == 0 || (added_in_round == 0 && !can_relax) ||
             static_cast<int>(stats_.rounds) + 1 >= o_.max_rounds)
           break;
         ++stats_.rounds;
+        // After the last threshold has had a round of its own, the closing stage begins.
+        if (threshold_ <= o_.min_quality) closing_ = true;
         added_in_round = 0;
         threshold_ = std::max(o_.min_quality, threshold_ * o_.relax);
         front_.new_round();
@@ -162,23 +167,46 @@ class Aft {
           if (v >= seen_.size()) seen_.resize(points_.size() + 1, 0);
           if (seen_[v] == stamp) continue;
           seen_[v] = stamp;
-          candidates_.push_back({v, dist2(P, p), 0});
+          candidates_.push_back({v, dist2(P, p), 0, p});
         }
     }
     stats_.near_faces += near_.size();
-    double nearest = INFINITY;
-    for (const Candidate& k : candidates_) nearest = std::min(nearest, k.d2);
-    // The finiteness rule: no new point within max(rho, vicinity * h) of a front point.
-    const bool use_P = !(nearest < keep_off * keep_off);
     const std::uint32_t new_id = static_cast<std::uint32_t>(points_.size());
-    if (use_P) candidates_.push_back({new_id, 0, 0});
+    const std::size_t existing = candidates_.size();
+    // A new point is a candidate only if no front point is nearer than `keep` (the finiteness
+    // rule). In the closing stage (the last quality threshold reached) the rule keeps only rho,
+    // and points nearer the face and at the centre of the front points around are tried too:
+    // that is what small leftover cavities need.
+    auto propose = [&](const Point3& q, double keep) {
+      for (std::size_t i = 0; i < existing; ++i)
+        if (dist2(q, points_[candidates_[i].v]) < keep * keep) return;
+      // Only the front points in the query ball were seen: the keep-off ball must lie in it.
+      if (std::sqrt(dist2(q, C)) + keep > reach) return;
+      candidates_.push_back({new_id, dist2(P, q), 0, q});
+    };
+    propose(P, keep_off);
+    if (closing_) {
+      const V3 inward{-n.x / nn, -n.y / nn, -n.z / nn};
+      for (double t : {0.6, 0.35})
+        propose({f.centre.x + t * h * inward.x, f.centre.y + t * h * inward.y,
+                 f.centre.z + t * h * inward.z}, closing_rho_);
+      Point3 g{pa.x + pb.x + pc.x, pa.y + pb.y + pc.y, pa.z + pb.z + pc.z};
+      std::size_t count = 3;
+      for (std::size_t i = 0; i < existing; ++i) {
+        const Point3& q = points_[candidates_[i].v];
+        if (Policy::orient3d(pa, pc, pb, q).bits != SignSet::of(Sign::Positive).bits) continue;
+        g = {g.x + q.x, g.y + q.y, g.z + q.z};
+        ++count;
+      }
+      if (count > 3)
+        propose({g.x / double(count), g.y / double(count), g.z / double(count)}, closing_rho_);
+    }
     if (o_.order == CandidateOrder::Quality) {
-      for (Candidate& k : candidates_)
-        k.q = quality(pa, pc, pb, k.v == new_id ? P : points_[k.v]);
+      for (Candidate& k : candidates_) k.q = quality(pa, pc, pb, k.v == new_id ? k.p : points_[k.v]);
       std::stable_sort(candidates_.begin(), candidates_.end(),
                        [](const Candidate& x, const Candidate& y) { return x.q > y.q; });
     } else {
-      // P first (the paper's tentative tet), then by distance to P.
+      // The ideal point first (the paper's tentative tet), then by distance to it.
       std::stable_sort(candidates_.begin(), candidates_.end(), [&](const Candidate& x, const Candidate& y) {
         if ((x.v == new_id) != (y.v == new_id)) return x.v == new_id;
         return x.d2 < y.d2;
@@ -186,10 +214,10 @@ class Aft {
     }
     for (const Candidate& k : candidates_) {
       ++stats_.candidates;
-      const Point3 pd = k.v == new_id ? P : points_[k.v];
+      const Point3 pd = k.v == new_id ? k.p : points_[k.v];
       if (suitable(fid, a, b, c, k.v, pd)) {
         if (k.v == new_id) {
-          points_.push_back(P);
+          points_.push_back(pd);
           ++stats_.new_points;
         }
         add_tet(fid, a, b, c, k.v);
@@ -270,7 +298,8 @@ class Aft {
   /// measured through the region left to mesh, with a front face it meets along an edge.
   bool front_dihedrals_ok(std::uint32_t fid, std::uint32_t a, std::uint32_t b, std::uint32_t c,
                           std::uint32_t d, const Point3& pd) {
-    if (o_.min_front_dihedral_deg <= 0) return true;
+    // In the closing stage the check would forbid the last tets of small cavities.
+    if (o_.min_front_dihedral_deg <= 0 || closing_) return true;
     const auto side = sides(a, b, c, d);
     std::array<std::uint32_t, 3> closing;  // front faces that this tet takes out of the front
     for (int i = 0; i < 3; ++i) closing[i] = front_.find(side[i][0], side[i][1], side[i][2]);
@@ -380,6 +409,7 @@ class Aft {
   struct Candidate {
     std::uint32_t v;
     double d2, q;
+    Point3 p;  ///< the position of a new point
   };
 
   AftOptions o_;
@@ -388,8 +418,9 @@ class Aft {
   TetMesh mesh_;
   Stats stats_;
   double min_cos_dihedral_ = 1;
-  double rho_ = 0;
+  double rho_ = 0, closing_rho_ = 0;
   double threshold_ = 0;            ///< the quality this round demands
+  bool closing_ = false;            ///< the closing stage: more new-point candidates
   std::vector<std::uint32_t> seen_;  ///< per vertex, the step that last listed it as a candidate
   std::vector<std::uint32_t> near_;
   std::vector<Candidate> candidates_;

@@ -331,24 +331,28 @@ Maybe tetrahedron_triangle(const std::array<const Vertex*, 4>& t,
   if (shared[0] >= 0 && shared[1] >= 0 && shared[2] >= 0) return Maybe::no();  // a face of t
 
   // Separation by one face plane; the same signs tell whether a triangle vertex is inside.
+  // Signs are computed on demand: a separating face usually shows after one or two of them.
+  // The face opposite vertex 3 goes first (the advancing front passes its base face there).
   std::array<std::array<SignSet, 4>, 3> bary{};
-  for (int i = 0; i < 4; ++i) {
-    Maybe outside = Maybe::yes();
-    for (int j = 0; j < 3; ++j) {
-      if (shared[j] >= 0) {
-        bary[j][i] = SignSet::of(shared[j] == i ? Sign::Positive : Sign::Zero);
-        outside = outside && Maybe::of(shared[j] != i);
-      } else {
-        bary[j][i] = barycentric<P>(t, i, f[j]->p);
-        outside = outside && neg(bary[j][i]);
-      }
+  std::array<std::array<bool, 4>, 3> known{};
+  auto sign = [&](int j, int i) -> SignSet {
+    if (!known[j][i]) {
+      known[j][i] = true;
+      bary[j][i] = shared[j] >= 0 ? SignSet::of(shared[j] == i ? Sign::Positive : Sign::Zero)
+                                  : barycentric<P>(t, i, f[j]->p);
     }
+    return bary[j][i];
+  };
+  for (int i : {3, 0, 1, 2}) {
+    Maybe outside = Maybe::yes();
+    for (int j = 0; j < 3 && outside.certain(); ++j)
+      outside = outside && (shared[j] >= 0 ? Maybe::of(shared[j] != i) : neg(sign(j, i)));
     if (outside.certain()) return Maybe::no();
   }
   Maybe r = Maybe::no();
   for (int j = 0; j < 3; ++j) {
     if (shared[j] >= 0) continue;
-    r = r || (ge0(bary[j][0]) && ge0(bary[j][1]) && ge0(bary[j][2]) && ge0(bary[j][3]));
+    r = r || (ge0(sign(j, 0)) && ge0(sign(j, 1)) && ge0(sign(j, 2)) && ge0(sign(j, 3)));
     if (r.certain()) return r;
   }
   // Triangle edges against the faces of t, then edges of t against the triangle.

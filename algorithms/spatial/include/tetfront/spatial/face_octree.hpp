@@ -37,17 +37,21 @@ class FaceOctree {
 
  private:
   static constexpr std::uint32_t kNone = 0xffffffffu;
+  /// A face as its node keeps it: the ball next to the id, so a query reads one array.
+  struct Item {
+    Point3 centre;
+    double radius;
+    std::uint32_t face;
+  };
   struct Node {
     std::array<std::uint32_t, 8> child;
-    std::vector<std::uint32_t> faces;
+    std::vector<Item> faces;
     std::uint32_t subtree = 0;  ///< faces in this node and below: empty subtrees are skipped
     Node() { child.fill(kNone); }
   };
   struct Entry {
     std::uint32_t node = kNone, slot = 0;
     std::uint32_t level = 0;
-    Point3 centre{};
-    double radius = 0;
   };
 
   /// Distance from v to the interval [lo, lo + size] (plain comparisons: std::fmax is a call).
@@ -64,11 +68,10 @@ class FaceOctree {
     if (dx * dx + dy * dy + dz * dz > reach * reach) return;
     const Node& node = nodes_[n];
     if (node.subtree == 0) return;
-    for (std::uint32_t f : node.faces) {
-      const Entry& e = where_[f];
+    for (const Item& e : node.faces) {
       const double ex = e.centre.x - x.x, ey = e.centre.y - x.y, ez = e.centre.z - x.z;
       const double lim = r + e.radius;
-      if (ex * ex + ey * ey + ez * ez <= lim * lim) visit(f);
+      if (ex * ex + ey * ey + ez * ez <= lim * lim) visit(e.face);
     }
     const double half = size / 2;
     if (node.subtree == node.faces.size()) return;

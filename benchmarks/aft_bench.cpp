@@ -1,0 +1,204 @@
+// aft_bench: the advancing front technique (mesh_aft, coarsening k = 1.2) on the unstructured
+// cube fronts of Table 1 (/work/shared/data/cube-fronts/cube_u_m*.off.gz), for both predicate
+// policies.
+//
+// Rows are named aft/<exact|failsafe>/cube_u_m<M>. m3, m7, m14 and m26 are registered by
+// default; m53 and m107 only when TETFRONT_BENCH_LARGE=1 is set in the environment.
+//
+// Each front is decompressed (zlib) to a temporary .off file, read with read_surface and the
+// temporary file removed, once per front and outside the timed loop. The timed loop is one
+// mesh_aft call per iteration, without profiling. Counters:
+//   faces               input front triangles (N_F)
+//   tets                tets of the last timed run
+//   tets_per_s          tets / wall time of the mesh_aft call (averaged over the iterations)
+//   us_per_tet          wall microseconds per tet
+//   leftover_faces      front faces the last timed run could not mesh
+//   share_octree        from separate runs with AftOptions::profile = true (as many as the
+//   share_intersection  row's timed iterations), done once per front and policy before the
+//   share_update        timed loop: the phase's time over the total (sums of time_*_s over sums
+//                       of time_s; the rest is candidate generation, quality and front checks,
+//                       heap work). The profiled runs also warm the caches for the timed loop.
+#include <benchmark/benchmark.h>
+
+#include <zlib.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <unistd.h>
+
+#include "tetfront/mesh/io.hpp"
+#include "tetfront/volume/aft.hpp"
+
+#ifndef TETFRONT_CUBE_FRONTS_DIR
+#error "TETFRONT_CUBE_FRONTS_DIR must name the folder of the cube_u_m*.off.gz fronts"
+#endif
+
+namespace {
+
+using tetfront::AftOptions;
+using tetfront::Front;
+using tetfront::PolicyKind;
+using tetfront::VolumeResult;
+
+constexpr double kCoarsening = 1.2;
+
+/// The whole content of a gzip file.
+std::string gunzip(const std::filesystem::path& file) {
+  gzFile in = gzopen(file.c_str(), "rb");
+  if (!in) throw std::runtime_error(file.string() + ": cannot open");
+  std::unique_ptr<gzFile_s, int (*)(gzFile)> guard(in, gzclose);
+  std::string out;
+  char buf[1 << 16];
+  for (;;) {
+    const int n = gzread(in, buf, sizeof buf);
+    if (n < 0) {
+      int err = 0;
+      const char* msg = gzerror(in, &err);
+      throw std::runtime_error(file.string() + ": " + (msg ? msg : "gzread failed"));
+    }
+    if (n == 0) break;
+    out.append(buf, static_cast<std::size_t>(n));
+  }
+  return out;
+}
+
+/// Reads <dir>/<name>.off.gz through a temporary .off file (read_surface reads no .gz).
+Front load_front(const std::string& name) {
+  const std::filesystem::path gz = std::filesystem::path(TETFRONT_CUBE_FRONTS_DIR) / (name + ".off.gz");
+  const std::string text = gunzip(gz);
+  std::string tmpl = (std::filesystem::temp_directory_path() / "tetfront_aft_bench_XXXXXX.off").string();
+  const int fd = mkstemps(tmpl.data(), 4);
+  if (fd < 0) throw std::runtime_error("cannot create a temporary file " + tmpl);
+  const std::filesystem::path tmp = tmpl;
+  std::FILE* f = fdopen(fd, "wb");
+  const bool written = f && std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  const bool closed = f ? std::fclose(f) == 0 : (close(fd), false);
+  if (!written || !closed) {
+    std::filesystem::remove(tmp);
+    throw std::runtime_error("cannot write the temporary file " + tmp.string());
+  }
+  try {
+    Front front = tetfront::read_surface(tmp);
+    std::filesystem::remove(tmp);
+    return front;
+  } catch (...) {
+    std::filesystem::remove(tmp);
+    throw;
+  }
+}
+
+const Front& front_named(const std::string& name) {
+  static std::map<std::string, Front> cache;
+  auto it = cache.find(name);
+  if (it == cache.end()) it = cache.emplace(name, load_front(name)).first;
+  return it->second;
+}
+
+AftOptions options_for(PolicyKind policy, bool profile) {
+  AftOptions o;
+  o.predicates = policy;
+  o.size.kind = tetfront::SizeField::Kind::Coarsening;
+  o.size.k = kCoarsening;
+  o.profile = profile;
+  return o;
+}
+
+struct Shares {
+  double octree = 0, intersection = 0, update = 0;
+};
+
+/// Profiled runs per (front, policy), `runs` of them with their times summed (one run of a
+/// small front takes a millisecond or so, too short for one run to give stable shares); cached.
+const Shares& shares_for(const std::string& name, PolicyKind policy, const Front& front, int runs) {
+  static std::map<std::pair<std::string, int>, Shares> cache;
+  const auto key = std::make_pair(name, static_cast<int>(policy));
+  auto it = cache.find(key);
+  if (it == cache.end()) {
+    double total = 0, octree = 0, intersection = 0, update = 0;
+    for (int i = 0; i < runs; ++i) {
+      const VolumeResult r = tetfront::mesh_aft(front, options_for(policy, true));
+      const auto stat = [&](const char* k) {
+        const auto s = r.stats.find(k);
+        return s == r.stats.end() ? 0.0 : s->second;
+      };
+      total += stat("time_s");
+      octree += stat("time_octree_s");
+      intersection += stat("time_intersection_s");
+      update += stat("time_update_s");
+    }
+    Shares s;
+    if (total > 0) s = {octree / total, intersection / total, update / total};
+    it = cache.emplace(key, s).first;
+  }
+  return it->second;
+}
+
+void bm_aft(benchmark::State& state, std::string name, PolicyKind policy, int profiled_runs) {
+  const Front* front = nullptr;
+  const Shares* shares = nullptr;
+  try {
+    front = &front_named(name);
+    shares = &shares_for(name, policy, *front, profiled_runs);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  const AftOptions options = options_for(policy, false);
+  double wall = 0, tets_total = 0, tets = 0, leftover = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    VolumeResult r = tetfront::mesh_aft(*front, options);
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    benchmark::DoNotOptimize(r.mesh.tets.data());
+    tets = double(r.mesh.tets.size());
+    leftover = double(r.leftover.triangles.size());
+    tets_total += tets;
+  }
+  state.counters["faces"] = double(front->triangles.size());
+  state.counters["tets"] = tets;
+  state.counters["tets_per_s"] = wall > 0 ? tets_total / wall : 0;
+  state.counters["us_per_tet"] = tets_total > 0 ? 1e6 * wall / tets_total : 0;
+  state.counters["leftover_faces"] = leftover;
+  state.counters["share_octree"] = shares->octree;
+  state.counters["share_intersection"] = shares->intersection;
+  state.counters["share_update"] = shares->update;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+
+  const char* large = std::getenv("TETFRONT_BENCH_LARGE");
+  const bool with_large = large && std::string(large) == "1";
+  // (front, iterations): a few iterations where one run takes milliseconds, one otherwise.
+  std::vector<std::pair<int, int>> fronts{{3, 20}, {7, 5}, {14, 2}, {26, 1}};
+  if (with_large) {
+    fronts.push_back({53, 1});
+    fronts.push_back({107, 1});
+  }
+  for (const auto& [m, iterations] : fronts) {
+    const std::string name = "cube_u_m" + std::to_string(m);
+    for (const auto& [pname, policy] :
+         {std::pair{"exact", PolicyKind::Exact}, std::pair{"failsafe", PolicyKind::Failsafe}}) {
+      benchmark::RegisterBenchmark(("aft/" + std::string(pname) + "/" + name).c_str(), bm_aft,
+                                   name, policy, iterations)
+          ->Iterations(iterations)
+          ->UseRealTime()
+          ->Unit(benchmark::kMillisecond);
+    }
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
