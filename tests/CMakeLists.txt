@@ -35,3 +35,8 @@ add_test(NAME cli.run_smoke
 add_test(NAME cli.commands
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.sh $<TARGET_FILE:tetfront>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/io ${CMAKE_BINARY_DIR}/test-results/cli)
+
+add_executable(spatial_tests spatial/test_face_octree.cpp)
+target_include_directories(spatial_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(spatial_tests PRIVATE tetfront_spatial GTest::gtest_main)
+gtest_discover_tests(spatial_tests DISCOVERY_TIMEOUT 120)

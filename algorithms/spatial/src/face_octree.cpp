@@ -29,11 +29,10 @@ void FaceOctree::count_path(const Point3& centre, int level, int delta) {
   std::uint32_t n = 0;
   Point3 lo = lo_;
   double size = H_;
-  for (int l = 0;; ++l) {
-    nodes_[n].subtree += delta;
-    if (l == level) return;
+  for (int l = 0; l < level; ++l) {
     const double half = size / 2;
     const int i = child_index(centre, lo, half);
+    nodes_[n].below[i] = static_cast<std::uint32_t>(static_cast<int>(nodes_[n].below[i]) + delta);
     n = nodes_[n].child[i];
     lo = {lo.x + (i & 1 ? half : 0), lo.y + (i & 2 ? half : 0), lo.z + (i & 4 ? half : 0)};
     size = half;

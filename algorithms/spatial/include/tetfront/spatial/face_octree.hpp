@@ -29,7 +29,7 @@ class FaceOctree {
   /// Calls visit(face) for every face with |centre - x| <= r + radius.
   template <class Visit>
   void query(const Point3& x, double r, Visit&& visit) const {
-    query_node(0, lo_, H_, x, r, visit);
+    query_node(0, lo_, H_, x, r, visit);  // the root's own faces are tested one by one
   }
 
   /// The level of a face of radius R (exposed for tests).
@@ -45,8 +45,10 @@ class FaceOctree {
   };
   struct Node {
     std::array<std::uint32_t, 8> child;
+    /// Faces in each child's subtree, kept here so that empty or distant children are skipped
+    /// without touching their memory.
+    std::array<std::uint32_t, 8> below{};
     std::vector<Item> faces;
-    std::uint32_t subtree = 0;  ///< faces in this node and below: empty subtrees are skipped
     Node() { child.fill(kNone); }
   };
   struct Entry {
@@ -62,23 +64,21 @@ class FaceOctree {
   template <class Visit>
   void query_node(std::uint32_t n, const Point3& lo, double size, const Point3& x, double r,
                   Visit& visit) const {
-    // Faces below this node have radius <= size and centres in the cell.
-    const double dx = gap(lo.x, size, x.x), dy = gap(lo.y, size, x.y), dz = gap(lo.z, size, x.z);
-    const double reach = r + size;
-    if (dx * dx + dy * dy + dz * dz > reach * reach) return;
     const Node& node = nodes_[n];
-    if (node.subtree == 0) return;
     for (const Item& e : node.faces) {
       const double ex = e.centre.x - x.x, ey = e.centre.y - x.y, ez = e.centre.z - x.z;
       const double lim = r + e.radius;
       if (ex * ex + ey * ey + ez * ez <= lim * lim) visit(e.face);
     }
+    // Faces below a child have radius <= its size and centres in its cell.
     const double half = size / 2;
-    if (node.subtree == node.faces.size()) return;
+    const double reach = r + half;
     for (int i = 0; i < 8; ++i) {
-      if (node.child[i] == kNone || nodes_[node.child[i]].subtree == 0) continue;
+      if (node.below[i] == 0) continue;
       const Point3 clo{lo.x + (i & 1 ? half : 0), lo.y + (i & 2 ? half : 0),
                        lo.z + (i & 4 ? half : 0)};
+      const double dx = gap(clo.x, half, x.x), dy = gap(clo.y, half, x.y), dz = gap(clo.z, half, x.z);
+      if (dx * dx + dy * dy + dz * dz > reach * reach) continue;
       query_node(node.child[i], clo, half, x, r, visit);
     }
   }
