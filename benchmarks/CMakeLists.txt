@@ -7,7 +7,6 @@ target_compile_options(kernel_bench PRIVATE -Wall -Wextra)
 
 # aft_bench: mesh_aft (k = 1.2, exact and failsafe) on the gzipped unstructured cube fronts of
 # Table 1; m53 and m107 only with TETFRONT_BENCH_LARGE=1. zlib decompresses the fronts.
-find_package(ZLIB REQUIRED)
 add_executable(aft_bench aft_bench.cpp)
 target_link_libraries(aft_bench PRIVATE tetfront_volume tetfront_mesh tetfront_surface
                                         benchmark::benchmark ZLIB::ZLIB)

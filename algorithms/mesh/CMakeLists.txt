@@ -11,5 +11,5 @@ add_library(tetfront_mesh
 )
 add_library(tetfront::mesh ALIAS tetfront_mesh)
 target_include_directories(tetfront_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tetfront_mesh PUBLIC tetfront_kernel OpenMeshCore PRIVATE CGAL::CGAL)
+target_link_libraries(tetfront_mesh PUBLIC tetfront_kernel OpenMeshCore PRIVATE CGAL::CGAL ZLIB::ZLIB)
 target_compile_options(tetfront_mesh PRIVATE -Wall -Wextra)

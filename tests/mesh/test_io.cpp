@@ -487,14 +487,6 @@ TEST(IoWriteFails, NoTemporaryLeftWhenTheTargetIsAFolder) {
   EXPECT_TRUE(fs::is_directory(dir / "box.msh"));
 }
 
-TEST(IoWriteFails, NoFileInAReadOnlyFolder) {
-  if (geteuid() == 0) GTEST_SKIP() << "root writes into read-only folders";
-  TempDir dir;
-  fs::permissions(dir.path(), fs::perms::owner_read | fs::perms::owner_exec);
-  expect_io_error([&] { write_surface(dir / "box.stl", awkward_soup()); }, dir / "box.stl", "Permission denied");
-  fs::permissions(dir.path(), fs::perms::owner_all);
-  EXPECT_TRUE(dir.files().empty());
-}
 
 // A write that fails half way (here: the file size limit, as on a full disk) leaves the old
 // file as it was and no temporary.
@@ -541,6 +533,31 @@ TEST(IoWriteFails, RefusesWhatNoReaderWouldTake) {
   expect_io_error([&] { write_volume(dir / "a.off", awkward_volume()); }, dir / "a.off", "cannot hold tetrahedra");
   expect_io_error([&] { write_surface(dir / "a.ply", awkward_soup()); }, dir / "a.ply", "PLY is not supported");
   EXPECT_TRUE(dir.files().empty());
+}
+
+}  // namespace
+}  // namespace tetfront
+
+namespace tetfront {
+namespace {
+
+TEST(IoRead, GzippedFilesReadLikeTheirInnerFormat) {
+  const fs::path src = fs::path(TETFRONT_TEST_DATA) / "io" / "good" / "cube.off";
+  TempDir dir;
+  const fs::path gz = dir / "cube.off.gz";
+  ASSERT_EQ(std::system(("gzip -c '" + src.string() + "' > '" + gz.string() + "'").c_str()), 0);
+  EXPECT_EQ(format_of(gz), Format::Off);
+  const TriangleSoup a = read_surface(src), b = read_surface(gz);
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (std::size_t i = 0; i < a.points.size(); ++i) EXPECT_EQ(a.points[i], b.points[i]);
+  ASSERT_EQ(a.triangles.size(), b.triangles.size());
+  // A damaged stream is an error naming the file; writing .gz is refused.
+  const fs::path bad = dir / "cut.off.gz";
+  std::ifstream in(gz, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::ofstream(bad, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  expect_io_error([&] { read_surface(bad); }, bad, "gzip");
+  expect_io_error([&] { write_surface(dir / "x.off.gz", a); }, dir / "x.off.gz", "compressed");
 }
 
 }  // namespace

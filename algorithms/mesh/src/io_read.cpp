@@ -10,6 +10,8 @@
 
 #include "io_read_ply.hpp"
 #include "io_read_volume.hpp"
+#include <zlib.h>
+
 #include "io_text.hpp"
 #include "tetfront/mesh/io.hpp"
 
@@ -334,11 +336,37 @@ TriangleSoup read_ani3d(const std::filesystem::path& file, std::string_view data
 
 std::string lower_extension(const std::filesystem::path& file) {
   std::string e = file.extension().string();
+  // A gzipped file is the format of the name without ".gz": cube.off.gz is OFF.
+  if (io_detail::is_gzip_name(file)) e = file.stem().extension().string();
   for (char& ch : e) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   return e;
 }
 
 }  // namespace
+
+std::string io_detail::load_gzip(const std::filesystem::path& file) {
+  gzFile gz = gzopen(file.c_str(), "rb");
+  if (!gz) throw IoError(file, 0, std::string("cannot open: ") + std::strerror(errno));
+  std::string data;
+  char buf[1 << 16];
+  for (;;) {
+    const int n = gzread(gz, buf, sizeof buf);
+    if (n < 0) {
+      int code = 0;
+      const std::string what = gzerror(gz, &code);
+      gzclose(gz);
+      throw IoError(file, 0, "not a valid gzip file: " + what);
+    }
+    if (n == 0) break;
+    data.append(buf, static_cast<std::size_t>(n));
+  }
+  // gzread ends quietly on a truncated stream: tell it from a complete one.
+  int code = 0;
+  gzerror(gz, &code);
+  gzclose(gz);
+  if (code != Z_OK && code != Z_STREAM_END) throw IoError(file, 0, "the gzip stream is damaged");
+  return data;
+}
 
 IoError::IoError(const std::filesystem::path& f, long l, const std::string& what)
     : std::runtime_error(describe(f, l, what)), file(f), line(l) {}

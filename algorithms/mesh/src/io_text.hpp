@@ -55,6 +55,16 @@ inline bool iequals(std::string_view a, std::string_view b) {
 
 /// The whole file. The readers want random access (binary STL and PLY) and the size up front,
 /// to refuse a count the file cannot possibly hold before reserving memory for it.
+/// The name ends in ".gz" (any case): the file is read through zlib.
+inline bool is_gzip_name(const std::filesystem::path& file) {
+  std::string e = file.extension().string();
+  for (char& ch : e) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return e == ".gz";
+}
+
+/// The decompressed content of a gzip file (io_read.cpp).
+std::string load_gzip(const std::filesystem::path& file);
+
 inline std::string load(const std::filesystem::path& file) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -62,6 +72,7 @@ inline std::string load(const std::filesystem::path& file) {
   if (!fs::exists(st)) throw IoError(file, 0, "file not found");
   if (fs::is_directory(st)) throw IoError(file, 0, "is a directory, not a mesh file");
   if (!fs::is_regular_file(st)) throw IoError(file, 0, "not a regular file");
+  if (is_gzip_name(file)) return load_gzip(file);
   std::ifstream in(file, std::ios::binary);
   if (!in) throw IoError(file, 0, std::string("cannot open: ") + std::strerror(errno));
   const auto size = fs::file_size(file, ec);

@@ -208,6 +208,8 @@ void write_vtu(Out& o, const MeshView& m) {
 
 void write_any(const std::filesystem::path& file, const MeshView& m) {
   const Format f = format_of(file);
+  if (file.extension() == ".gz" || file.extension() == ".GZ")
+    throw IoError(file, 0, "writing compressed files is not supported: drop the .gz");
   if (f == Format::Ply)
     throw IoError(file, 0, "writing PLY is not supported: write .off, .obj or .stl instead");
   if (m.volume && f != Format::Medit && f != Format::Msh && f != Format::Vtu)
