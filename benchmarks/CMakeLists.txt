@@ -9,7 +9,7 @@ target_compile_options(kernel_bench PRIVATE -Wall -Wextra)
 # Table 1; m53 and m107 only with TETFRONT_BENCH_LARGE=1. zlib decompresses the fronts.
 add_executable(aft_bench aft_bench.cpp)
 target_link_libraries(aft_bench PRIVATE tetfront_volume tetfront_mesh tetfront_surface
-                                        benchmark::benchmark ZLIB::ZLIB)
+                                        benchmark::benchmark)
 target_compile_definitions(aft_bench PRIVATE
                            TETFRONT_CUBE_FRONTS_DIR="${PROJECT_SOURCE_DIR}/../shared/data/cube-fronts")
 target_compile_options(aft_bench PRIVATE -Wall -Wextra)

@@ -5,8 +5,7 @@
 // Rows are named aft/<exact|failsafe>/cube_u_m<M>. m3, m7, m14 and m26 are registered by
 // default; m53 and m107 only when TETFRONT_BENCH_LARGE=1 is set in the environment.
 //
-// Each front is decompressed (zlib) to a temporary .off file, read with read_surface and the
-// temporary file removed, once per front and outside the timed loop. The timed loop is one
+// Each front is read with read_surface (which reads .off.gz) once, outside the timed loop. The timed loop is one
 // mesh_aft call per iteration, without profiling. Counters:
 //   faces               input front triangles (N_F)
 //   tets                tets of the last timed run
@@ -20,7 +19,6 @@
 //                       heap work). The profiled runs also warm the caches for the timed loop.
 #include <benchmark/benchmark.h>
 
-#include <zlib.h>
 
 #include <chrono>
 #include <cstdio>
@@ -33,7 +31,6 @@
 #include <utility>
 #include <vector>
 
-#include <unistd.h>
 
 #include "tetfront/mesh/io.hpp"
 #include "tetfront/volume/aft.hpp"
@@ -51,49 +48,9 @@ using tetfront::VolumeResult;
 
 constexpr double kCoarsening = 1.2;
 
-/// The whole content of a gzip file.
-std::string gunzip(const std::filesystem::path& file) {
-  gzFile in = gzopen(file.c_str(), "rb");
-  if (!in) throw std::runtime_error(file.string() + ": cannot open");
-  std::unique_ptr<gzFile_s, int (*)(gzFile)> guard(in, gzclose);
-  std::string out;
-  char buf[1 << 16];
-  for (;;) {
-    const int n = gzread(in, buf, sizeof buf);
-    if (n < 0) {
-      int err = 0;
-      const char* msg = gzerror(in, &err);
-      throw std::runtime_error(file.string() + ": " + (msg ? msg : "gzread failed"));
-    }
-    if (n == 0) break;
-    out.append(buf, static_cast<std::size_t>(n));
-  }
-  return out;
-}
-
-/// Reads <dir>/<name>.off.gz through a temporary .off file (read_surface reads no .gz).
+/// Reads <dir>/<name>.off.gz (read_surface reads gzipped files).
 Front load_front(const std::string& name) {
-  const std::filesystem::path gz = std::filesystem::path(TETFRONT_CUBE_FRONTS_DIR) / (name + ".off.gz");
-  const std::string text = gunzip(gz);
-  std::string tmpl = (std::filesystem::temp_directory_path() / "tetfront_aft_bench_XXXXXX.off").string();
-  const int fd = mkstemps(tmpl.data(), 4);
-  if (fd < 0) throw std::runtime_error("cannot create a temporary file " + tmpl);
-  const std::filesystem::path tmp = tmpl;
-  std::FILE* f = fdopen(fd, "wb");
-  const bool written = f && std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  const bool closed = f ? std::fclose(f) == 0 : (close(fd), false);
-  if (!written || !closed) {
-    std::filesystem::remove(tmp);
-    throw std::runtime_error("cannot write the temporary file " + tmp.string());
-  }
-  try {
-    Front front = tetfront::read_surface(tmp);
-    std::filesystem::remove(tmp);
-    return front;
-  } catch (...) {
-    std::filesystem::remove(tmp);
-    throw;
-  }
+  return tetfront::read_surface(std::filesystem::path(TETFRONT_CUBE_FRONTS_DIR) / (name + ".off.gz"));
 }
 
 const Front& front_named(const std::string& name) {

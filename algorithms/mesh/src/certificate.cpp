@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "tetfront/kernel/measures.hpp"
+#include "tetfront/mesh/face_key.hpp"
 #include "tetfront/kernel/predicates.hpp"
 
 namespace tetfront {
@@ -59,27 +60,6 @@ class VertexIndex {
   std::unordered_map<PointBits, std::uint32_t, PointBitsHash> ids_;
 };
 
-/// An unordered face key and the orientation (+1 or -1) of an ordered triple relative to it.
-struct FaceKey {
-  std::array<std::uint32_t, 3> v;
-  friend bool operator==(const FaceKey&, const FaceKey&) = default;
-};
-struct FaceKeyHash {
-  std::size_t operator()(const FaceKey& k) const noexcept {
-    std::uint64_t h = k.v[0];
-    h = h * 0x9E3779B97F4A7C15ull ^ k.v[1];
-    h = h * 0x9E3779B97F4A7C15ull ^ k.v[2];
-    return static_cast<std::size_t>(h ^ (h >> 31));
-  }
-};
-FaceKey key_of(std::array<std::uint32_t, 3> f, int& orientation) {
-  // Sorting three items: count the swaps to know the permutation's parity.
-  orientation = 1;
-  if (f[0] > f[1]) std::swap(f[0], f[1]), orientation = -orientation;
-  if (f[1] > f[2]) std::swap(f[1], f[2]), orientation = -orientation;
-  if (f[0] > f[1]) std::swap(f[0], f[1]), orientation = -orientation;
-  return {f};
-}
 
 struct Reporter {
   Certificate& c;
@@ -133,7 +113,7 @@ TriangleSoup boundary_of(const TetMesh& m) {
   std::unordered_map<FaceKey, int, FaceKeyHash> labels;
   for (const Triangle& t : m.boundary) {
     int o;
-    labels[key_of({t.v[0].value, t.v[1].value, t.v[2].value}, o)] = t.label;
+    labels[face_key({t.v[0].value, t.v[1].value, t.v[2].value}, o)] = t.label;
   }
   std::unordered_map<FaceKey, std::pair<Triangle, int>, FaceKeyHash> faces;
   faces.reserve(2 * m.tets.size());
@@ -141,7 +121,7 @@ TriangleSoup boundary_of(const TetMesh& m) {
     for (int i = 0; i < 4; ++i) {
       const auto f = m.face({TetId(t), i});
       int o;
-      const FaceKey k = key_of({f[0].value, f[1].value, f[2].value}, o);
+      const FaceKey k = face_key({f[0].value, f[1].value, f[2].value}, o);
       auto [it, inserted] = faces.try_emplace(k, Triangle{f, 0}, 0);
       ++it->second.second;
     }
@@ -203,7 +183,7 @@ Certificate certify_partial(const TetMesh& m, const Front& front, const Triangle
     for (int i = 0; i < 4; ++i) {
       const auto f = m.face({TetId(t), i});
       int o;
-      FaceUse& u = faces[key_of({f[0].value, f[1].value, f[2].value}, o)];
+      FaceUse& u = faces[face_key({f[0].value, f[1].value, f[2].value}, o)];
       if (u.tets == 1 && u.tet_orientation == o) {
         ++c.same_side_faces;
         report("same-side", "tets " + std::to_string(u.first_tet) + " and " + std::to_string(t) +
@@ -227,12 +207,12 @@ Certificate certify_partial(const TetMesh& m, const Front& front, const Triangle
                                          index.id(front.point(t.v[2]))};
     front_faces.push_back(f);
     int o;
-    faces[key_of(f, o)].chain += o;
+    faces[face_key(f, o)].chain += o;
   }
   for (std::size_t i = 0; i < surface.triangles.size(); ++i) {
     const Triangle& t = surface.triangles[i];
     int o;
-    FaceUse& u = faces[key_of({index.id(surface.point(t.v[0])), index.id(surface.point(t.v[1])),
+    FaceUse& u = faces[face_key({index.id(surface.point(t.v[0])), index.id(surface.point(t.v[1])),
                                index.id(surface.point(t.v[2]))},
                               o)];
     u.surface += o;
@@ -261,7 +241,7 @@ Certificate certify_partial(const TetMesh& m, const Front& front, const Triangle
   for (std::size_t i = 0; i < m.boundary.size(); ++i) {
     const auto& f = m.boundary[i].v;
     int o;
-    const auto it = faces.find(key_of({f[0].value, f[1].value, f[2].value}, o));
+    const auto it = faces.find(face_key({f[0].value, f[1].value, f[2].value}, o));
     if (it == faces.end() || it->second.tets != 1 || it->second.tet_orientation != o) {
       ++c.label_mismatches;
       report("listed", "listed boundary triangle " + std::to_string(i) +

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tetfront/kernel/types.hpp"
+#include "tetfront/mesh/face_key.hpp"
 #include "tetfront/spatial/face_octree.hpp"
 
 namespace tetfront::aft {
@@ -25,26 +26,7 @@ struct FaceRec {
   double radius = 0;
 };
 
-inline std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
-  return (std::uint64_t(a) << 32) | b;
-}
 
-struct TripleKey {
-  std::array<std::uint32_t, 3> v;
-  friend bool operator==(const TripleKey&, const TripleKey&) = default;
-};
-struct TripleHash {
-  std::size_t operator()(const TripleKey& k) const noexcept {
-    std::uint64_t h = k.v[0];
-    h = h * 0x9E3779B97F4A7C15ull ^ k.v[1];
-    h = h * 0x9E3779B97F4A7C15ull ^ k.v[2];
-    return static_cast<std::size_t>(h ^ (h >> 29));
-  }
-};
-inline TripleKey sorted(std::array<std::uint32_t, 3> v) {
-  std::sort(v.begin(), v.end());
-  return {v};
-}
 /// (a, b, c) is a cyclic rotation of f, i.e. the same oriented face.
 inline bool same_orientation(const std::array<std::uint32_t, 3>& f, std::uint32_t a,
                              std::uint32_t b, std::uint32_t c) {
@@ -76,7 +58,7 @@ class FrontState {
       f.radius = std::max(f.radius, std::sqrt(dx * dx + dy * dy + dz * dz));
     }
     faces_.push_back(f);
-    by_vertices_[sorted(v)] = id;
+    by_vertices_[face_key(v)] = id;
     octree_.insert(id, f.centre, f.radius);
     for (std::uint32_t x : v) {
       if (x >= vertex_faces_.size()) vertex_faces_.resize(x + 1);
@@ -90,7 +72,7 @@ class FrontState {
   void remove(std::uint32_t id) {
     FaceRec& f = faces_[id];
     f.alive = false;
-    by_vertices_.erase(sorted(f.v));
+    by_vertices_.erase(face_key(f.v));
     octree_.remove(id);
     for (std::uint32_t x : f.v) {
       auto& list = vertex_faces_[x];
@@ -101,7 +83,7 @@ class FrontState {
 
   /// The live face on the vertex set {a, b, c}, whatever its orientation, or kNone.
   std::uint32_t find(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
-    const auto it = by_vertices_.find(sorted({a, b, c}));
+    const auto it = by_vertices_.find(face_key({a, b, c}));
     return it == by_vertices_.end() ? kNone : it->second;
   }
 
@@ -136,7 +118,7 @@ class FrontState {
   using HeapItem = std::pair<double, std::uint32_t>;
   std::vector<Point3>& points_;
   std::vector<FaceRec> faces_;
-  std::unordered_map<TripleKey, std::uint32_t, TripleHash> by_vertices_;
+  std::unordered_map<FaceKey, std::uint32_t, FaceKeyHash> by_vertices_;
   std::vector<std::vector<std::uint32_t>> vertex_faces_;
   std::priority_queue<HeapItem, std::vector<HeapItem>, std::greater<HeapItem>> heap_;
   FaceOctree octree_;

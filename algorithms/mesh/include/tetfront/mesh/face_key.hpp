@@ -1,0 +1,41 @@
+// A triangle's vertex set as a hash key, with the orientation of an ordered triple against it:
+// the one way faces are matched across tets, fronts and surfaces.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+
+namespace tetfront {
+
+struct FaceKey {
+  std::array<std::uint32_t, 3> v;  ///< sorted
+  friend bool operator==(const FaceKey&, const FaceKey&) = default;
+};
+
+struct FaceKeyHash {
+  std::size_t operator()(const FaceKey& k) const noexcept {
+    std::uint64_t h = k.v[0];
+    h = h * 0x9E3779B97F4A7C15ull ^ k.v[1];
+    h = h * 0x9E3779B97F4A7C15ull ^ k.v[2];
+    return static_cast<std::size_t>(h ^ (h >> 31));
+  }
+};
+
+/// The key of f; `orientation` is +1 when f is an even permutation of the sorted triple, -1 when
+/// odd (so two faces on the same vertices are opposite iff their orientations differ).
+inline FaceKey face_key(std::array<std::uint32_t, 3> f, int& orientation) {
+  orientation = 1;
+  if (f[0] > f[1]) std::swap(f[0], f[1]), orientation = -orientation;
+  if (f[1] > f[2]) std::swap(f[1], f[2]), orientation = -orientation;
+  if (f[0] > f[1]) std::swap(f[0], f[1]), orientation = -orientation;
+  return {f};
+}
+
+inline FaceKey face_key(const std::array<std::uint32_t, 3>& f) {
+  int ignored;
+  return face_key(f, ignored);
+}
+
+}  // namespace tetfront
