@@ -87,6 +87,10 @@ const std::map<std::string, Strategy<VolumeStage>>& volume_strategies() {
           else if (order == "quality") o.order = CandidateOrder::Quality;
           else throw ConfigError(p.where("order") + ": 'order' must be \"distance\" or \"quality\"");
           o.min_quality = non_negative(p, "min_quality", o.min_quality);
+          o.first_round_quality = non_negative(p, "first_round_quality", o.first_round_quality);
+          o.relax = non_negative(p, "relax", o.relax);
+          if (!(o.relax > 0 && o.relax < 1))
+            throw ConfigError(p.where("relax") + ": 'relax' must be in (0, 1)");
           o.vicinity = non_negative(p, "vicinity", o.vicinity);
           o.search_radius = non_negative(p, "search_radius", o.search_radius);
           o.min_front_dihedral_deg = non_negative(p, "min_front_dihedral", o.min_front_dihedral_deg);
