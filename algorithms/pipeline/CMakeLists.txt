@@ -17,4 +17,5 @@ target_include_directories(tetfront_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
                                              PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(tetfront_pipeline PUBLIC tetfront_mesh tetfront_surface tetfront_volume
                                         PRIVATE tomlplusplus::tomlplusplus)
-target_compile_options(tetfront_pipeline PRIVATE -Wall -Wextra)
+# -Wno-restrict: GCC 12 at -O3 warns falsely inside std::string concatenation (GCC PR 105329).
+target_compile_options(tetfront_pipeline PRIVATE -Wall -Wextra -Wno-restrict)

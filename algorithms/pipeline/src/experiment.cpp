@@ -168,7 +168,12 @@ Experiment load_experiment(const std::filesystem::path& file) {
         for (std::size_t d = 0; d < dims.size(); ++d)
           if (dims[d].stage == s && dims[d].key == k) pick = choice[d];
         params[s].set(key, values[pick].first, values[pick].second);
-        if (values.size() > 1) p.sweep.emplace_back(prefix[s] + key, to_string(values[pick].first));
+        if (values.size() > 1) {
+          // A swept file is shown by its name: the folders are the same for all of them.
+          std::string shown = to_string(values[pick].first);
+          if (key == "path") shown = std::filesystem::path(shown).filename().string();
+          p.sweep.emplace_back(prefix[s] + key, shown);
+        }
       }
     }
     p.source_name = stages[0].strategy;
