@@ -25,43 +25,34 @@ int child_index(const Point3& c, const Point3& lo, double half) {
 }
 }  // namespace
 
-void FaceOctree::count_path(const Point3& centre, int level, int delta) {
+std::uint32_t FaceOctree::walk(const Point3& centre, int level, int delta, bool create) {
   std::uint32_t n = 0;
   Point3 lo = lo_;
   double size = H_;
   for (int l = 0; l < level; ++l) {
     const double half = size / 2;
     const int i = child_index(centre, lo, half);
+    if (create && nodes_[n].child[i] == kNone) {
+      nodes_[n].child[i] = static_cast<std::uint32_t>(nodes_.size());
+      nodes_.emplace_back();  // may move the nodes: hold indices only
+    }
     nodes_[n].below[i] = static_cast<std::uint32_t>(static_cast<int>(nodes_[n].below[i]) + delta);
     n = nodes_[n].child[i];
     lo = {lo.x + (i & 1 ? half : 0), lo.y + (i & 2 ? half : 0), lo.z + (i & 4 ? half : 0)};
     size = half;
   }
+  return n;
 }
 
 void FaceOctree::insert(std::uint32_t face, const Point3& centre, double radius) {
   if (face >= where_.size()) where_.resize(face + 1);
   const int level = level_of(radius);
-  std::uint32_t n = 0;
-  Point3 lo = lo_;
-  double size = H_;
-  for (int l = 0; l < level; ++l) {
-    const double half = size / 2;
-    const int i = child_index(centre, lo, half);
-    if (nodes_[n].child[i] == kNone) {
-      nodes_[n].child[i] = static_cast<std::uint32_t>(nodes_.size());
-      nodes_.emplace_back();
-    }
-    n = nodes_[n].child[i];
-    lo = {lo.x + (i & 1 ? half : 0), lo.y + (i & 2 ? half : 0), lo.z + (i & 4 ? half : 0)};
-    size = half;
-  }
+  const std::uint32_t n = walk(centre, level, +1, true);
   Entry& e = where_[face];
   e.node = n;
   e.slot = static_cast<std::uint32_t>(nodes_[n].faces.size());
   e.level = static_cast<std::uint32_t>(level);
   nodes_[n].faces.push_back({centre, radius, face});
-  count_path(centre, level, +1);
   ++size_;
 }
 
@@ -72,7 +63,7 @@ void FaceOctree::remove(std::uint32_t face) {
   list[e.slot] = list.back();
   where_[list[e.slot].face].slot = e.slot;
   list.pop_back();
-  count_path(centre, static_cast<int>(e.level), -1);
+  walk(centre, static_cast<int>(e.level), -1, false);
   e.node = kNone;
   --size_;
 }

@@ -83,9 +83,9 @@ class FaceOctree {
     }
   }
 
-  /// Adds delta to the subtree counts on the path from the root to the cell of `centre` at
-  /// `level`.
-  void count_path(const Point3& centre, int level, int delta);
+  /// Walks from the root to the cell of `centre` at `level`, adding delta to the face counts on
+  /// the way and creating missing nodes when asked; returns that cell's node.
+  std::uint32_t walk(const Point3& centre, int level, int delta, bool create);
 
   Point3 lo_;
   double H_;
