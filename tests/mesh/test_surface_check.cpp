@@ -20,6 +20,7 @@
 #include "support/random.hpp"
 #include "tetfront/kernel/intersection.hpp"
 #include "tetfront/mesh/surface_check.hpp"
+#include "tetfront/surface/builtin.hpp"
 
 namespace tetfront {
 namespace {
@@ -29,92 +30,16 @@ using Kind = SurfaceProblem::Kind;
 // ---------------------------------------------------------------------------------------------
 // Surfaces.
 
-/// The closed surface of the box [lo, hi]: n x n squares per face, each split into two
-/// triangles, oriented outward. Lattice coordinates are computed once per lattice value, so
-/// each face is exactly planar and vertices on shared edges are shared.
-TriangleSoup make_box(int n, Point3 lo = {0, 0, 0}, Point3 hi = {1, 1, 1}) {
-  TriangleSoup s;
-  const double l[3] = {lo.x, lo.y, lo.z}, h[3] = {hi.x, hi.y, hi.z};
-  const auto coord = [&](int axis, int i) {
-    return i == n ? h[axis] : l[axis] + (h[axis] - l[axis]) * (double(i) / n);
-  };
-  std::unordered_map<std::uint64_t, std::uint32_t> index;
-  const auto vertex = [&](std::array<int, 3> g) {
-    const std::uint64_t key = (std::uint64_t(g[0]) * (n + 1) + g[1]) * (n + 1) + g[2];
-    const auto [it, inserted] = index.emplace(key, static_cast<std::uint32_t>(s.points.size()));
-    if (inserted) s.points.push_back({coord(0, g[0]), coord(1, g[1]), coord(2, g[2])});
-    return VertexId(it->second);
-  };
-  for (int a = 0; a < 3; ++a) {
-    const int b = (a + 1) % 3, c = (a + 2) % 3;  // e_b x e_c = e_a
-    for (int side = 0; side < 2; ++side)
-      for (int u = 0; u < n; ++u)
-        for (int v = 0; v < n; ++v) {
-          const auto at = [&](int du, int dv) {
-            std::array<int, 3> g{};
-            g[a] = side * n;
-            g[b] = u + du;
-            g[c] = v + dv;
-            return vertex(g);
-          };
-          const VertexId p00 = at(0, 0), p10 = at(1, 0), p11 = at(1, 1), p01 = at(0, 1);
-          // Counterclockwise seen from +e_a on the high side; reversed on the low side.
-          if (side == 1) {
-            s.triangles.push_back({{p00, p10, p11}});
-            s.triangles.push_back({{p00, p11, p01}});
-          } else {
-            s.triangles.push_back({{p00, p11, p10}});
-            s.triangles.push_back({{p00, p01, p11}});
-          }
-        }
-  }
+/// The closed surface of the box [lo, hi]: the built-in unit box with n x n squares per face,
+/// mapped to [lo, hi] (coordinate 1 maps to hi exactly), so each face stays exactly planar.
+TriangleSoup box_surface(int n, Point3 lo = {0, 0, 0}, Point3 hi = {1, 1, 1}) {
+  TriangleSoup s = tetfront::make_box(n);
+  const auto map = [](double t, double l, double h) { return t == 1 ? h : l + (h - l) * t; };
+  for (Point3& p : s.points) p = {map(p.x, lo.x, hi.x), map(p.y, lo.y, hi.y), map(p.z, lo.z, hi.z)};
+  for (Triangle& t : s.triangles) t.label = 0;
   return s;
 }
 
-/// The unit icosahedron subdivided `level` times (each triangle into four), vertices projected
-/// to the unit sphere; 20 * 4^level triangles, oriented outward.
-TriangleSoup make_icosphere(int level) {
-  TriangleSoup s;
-  const double t = (1 + std::sqrt(5.0)) / 2;
-  const double base[12][3] = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
-                              {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
-                              {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  const auto add = [&](double x, double y, double z) {
-    const double r = std::sqrt(x * x + y * y + z * z);
-    s.points.push_back({x / r, y / r, z / r});
-    return VertexId(s.points.size() - 1);
-  };
-  for (const auto& p : base) add(p[0], p[1], p[2]);
-  const int faces[20][3] = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
-                            {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                            {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
-                            {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
-  for (const auto& f : faces)
-    s.triangles.push_back({{VertexId(f[0]), VertexId(f[1]), VertexId(f[2])}});
-  for (int l = 0; l < level; ++l) {
-    std::unordered_map<std::uint64_t, VertexId> mid;
-    const auto midpoint = [&](VertexId a, VertexId b) {
-      const std::uint64_t key = std::uint64_t(std::min(a, b).value) << 32 | std::max(a, b).value;
-      if (const auto it = mid.find(key); it != mid.end()) return it->second;
-      const Point3 p = s.point(a), q = s.point(b);
-      const VertexId m = add(p.x + q.x, p.y + q.y, p.z + q.z);
-      mid.emplace(key, m);
-      return m;
-    };
-    std::vector<Triangle> next;
-    next.reserve(4 * s.triangles.size());
-    for (const Triangle& f : s.triangles) {
-      const VertexId a = f.v[0], b = f.v[1], c = f.v[2];
-      const VertexId ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
-      next.push_back({{a, ab, ca}});
-      next.push_back({{ab, b, bc}});
-      next.push_back({{ca, bc, c}});
-      next.push_back({{ab, bc, ca}});
-    }
-    s.triangles = std::move(next);
-  }
-  return s;
-}
 
 /// The surface of the tetrahedron abcd (positively oriented), outward.
 void add_tetrahedron(TriangleSoup& s, VertexId a, VertexId b, VertexId c, VertexId d) {
@@ -182,7 +107,7 @@ void expect_one_line_messages(const SurfaceReport& r) {
 
 TEST(SurfaceCheck, ValidUnitBox) {
   for (const int n : {1, 4}) {
-    const TriangleSoup s = make_box(n);
+    const TriangleSoup s = box_surface(n);
     const SurfaceReport r = check_surface(s);
     EXPECT_TRUE(r.valid()) << describe(r);
     EXPECT_EQ(r.n_vertices, std::size_t(6 * n * n + 2));
@@ -206,9 +131,9 @@ TEST(SurfaceCheck, ValidIcosphere) {
 
 TEST(SurfaceCheck, NestedBoxesWithInwardInnerBoxAreValid) {
   // A cavity: the inner surface faces into the cavity, i.e. inward for its own box.
-  TriangleSoup inner = make_box(2, {1, 1, 1}, {2, 2, 2});
+  TriangleSoup inner = box_surface(2, {1, 1, 1}, {2, 2, 2});
   for (Triangle& f : inner.triangles) flip(f);
-  const SurfaceReport r = check_surface(concatenate(make_box(3, {0, 0, 0}, {3, 3, 3}), inner));
+  const SurfaceReport r = check_surface(concatenate(box_surface(3, {0, 0, 0}, {3, 3, 3}), inner));
   EXPECT_TRUE(r.valid()) << describe(r);
   EXPECT_EQ(r.n_components, 2u);
   EXPECT_NEAR(r.enclosed_volume, 27.0 - 1.0, 1e-12);
@@ -226,7 +151,7 @@ TEST(SurfaceCheck, NamesAreDistinct) {
 // Each defect on its own.
 
 TEST(SurfaceCheck, RemovedTriangleLeavesBoundaryEdges) {
-  TriangleSoup s = make_box(3);
+  TriangleSoup s = box_surface(3);
   const Triangle removed = s.triangles.back();
   s.triangles.pop_back();
   const SurfaceReport r = check_surface(s);
@@ -244,7 +169,7 @@ TEST(SurfaceCheck, RemovedTriangleLeavesBoundaryEdges) {
 }
 
 TEST(SurfaceCheck, FlippedTriangleIsInconsistent) {
-  TriangleSoup s = make_box(3);
+  TriangleSoup s = box_surface(3);
   flip(s.triangles[5]);
   const SurfaceReport r = check_surface(s);
   EXPECT_EQ(kinds(r), std::set{Kind::InconsistentOrientation}) << describe(r);
@@ -258,7 +183,7 @@ TEST(SurfaceCheck, FlippedTriangleIsInconsistent) {
 }
 
 TEST(SurfaceCheck, FlippedSurfaceIsInward) {
-  TriangleSoup s = make_box(3);
+  TriangleSoup s = box_surface(3);
   for (Triangle& f : s.triangles) flip(f);
   const SurfaceReport r = check_surface(s);
   ASSERT_EQ(r.problems_total, 1u) << describe(r);
@@ -285,7 +210,7 @@ TEST(SurfaceCheck, ZeroVolumeIsAProblem) {
 
 TEST(SurfaceCheck, VolumeSignIsExactWhereDoublesUnderflow) {
   // Each tet volume, about 1e-360, underflows to zero in doubles: the exact sum decides.
-  TriangleSoup s = make_box(2, {0, 0, 0}, {1e-120, 1e-120, 1e-120});
+  TriangleSoup s = box_surface(2, {0, 0, 0}, {1e-120, 1e-120, 1e-120});
   const SurfaceReport r = check_surface(s);
   EXPECT_TRUE(r.valid()) << describe(r);
   for (Triangle& f : s.triangles) flip(f);
@@ -295,7 +220,7 @@ TEST(SurfaceCheck, VolumeSignIsExactWhereDoublesUnderflow) {
 
 TEST(SurfaceCheck, DuplicateTriangleIsNonManifold) {
   for (const bool reversed : {false, true}) {
-    TriangleSoup s = make_box(2);
+    TriangleSoup s = box_surface(2);
     const std::size_t copy = s.triangles.size();
     s.triangles.push_back(s.triangles[7]);
     if (reversed) flip(s.triangles.back());
@@ -314,7 +239,7 @@ TEST(SurfaceCheck, DuplicateTriangleIsNonManifold) {
 }
 
 TEST(SurfaceCheck, DuplicateVertexIsFound) {
-  TriangleSoup s = make_box(2);
+  TriangleSoup s = box_surface(2);
   const VertexId original = s.triangles[0].v[0];
   const VertexId copy(s.points.size());
   s.points.push_back(s.point(original));
@@ -331,7 +256,7 @@ TEST(SurfaceCheck, DuplicateVertexIsFound) {
 TEST(SurfaceCheck, ZeroAreaSliverIsFound) {
   // Split triangle abc at the midpoint m of ab into amc and mbc, and close the gap along ab
   // with the sliver abm: closed, manifold and oriented, with one collinear triangle.
-  TriangleSoup s = make_box(4);
+  TriangleSoup s = box_surface(4);
   const Triangle abc = s.triangles[0];
   const VertexId a = abc.v[0], b = abc.v[1], c = abc.v[2];
   const Point3 pa = s.point(a), pb = s.point(b);
@@ -356,7 +281,7 @@ TEST(SurfaceCheck, ZeroAreaSliverIsFound) {
 }
 
 TEST(SurfaceCheck, VertexPushedThroughOppositeFaceSelfIntersects) {
-  TriangleSoup s = make_box(4);
+  TriangleSoup s = box_surface(4);
   const VertexId v = find_vertex(s, {0.5, 0.5, 1});
   s.points[v.index()].z = -0.5;
   const SurfaceReport r = check_surface(s);
@@ -391,8 +316,8 @@ TEST(SurfaceCheck, TetrahedraSharingATipAreNonManifoldAtIt) {
 }
 
 TEST(SurfaceCheck, OverlappingBoxesSelfIntersect) {
-  const TriangleSoup first = make_box(2);
-  const TriangleSoup s = concatenate(first, make_box(2, {0.3, 0.3, 0.3}, {1.3, 1.3, 1.3}));
+  const TriangleSoup first = box_surface(2);
+  const TriangleSoup s = concatenate(first, box_surface(2, {0.3, 0.3, 0.3}, {1.3, 1.3, 1.3}));
   const std::size_t split = first.triangles.size();
   SurfaceCheckOptions all;
   all.max_problems_per_kind = std::numeric_limits<std::size_t>::max();
@@ -426,7 +351,7 @@ TEST(SurfaceCheck, OverlappingBoxesSelfIntersect) {
 }
 
 TEST(SurfaceCheck, NonFiniteCoordinatesAreFoundAndSkipped) {
-  TriangleSoup s = make_box(2);
+  TriangleSoup s = box_surface(2);
   s.points[3].x = std::numeric_limits<double>::quiet_NaN();
   s.points[8].z = std::numeric_limits<double>::infinity();
   const SurfaceReport r = check_surface(s);  // must not reach the exact predicates with them
@@ -439,7 +364,7 @@ TEST(SurfaceCheck, NonFiniteCoordinatesAreFoundAndSkipped) {
 }
 
 TEST(SurfaceCheck, InvalidIndicesAreFoundAndSkipped) {
-  TriangleSoup s = make_box(2);
+  TriangleSoup s = box_surface(2);
   const std::size_t nv = s.points.size();
   s.triangles[4].v[1] = VertexId(nv + 5);
   s.triangles[9].v[2] = s.triangles[9].v[0];
@@ -551,7 +476,7 @@ TEST(SurfaceCheck, TimingIcosphereMillionTriangles) {
 }
 
 TEST(SurfaceCheck, TimingBoxMillionTriangles) {
-  time_check("box 289 x 289 per face", make_box(289));  // 1,002,252 triangles, coplanar faces
+  time_check("box 289 x 289 per face", box_surface(289));  // 1,002,252 triangles, coplanar faces
 }
 
 }  // namespace
