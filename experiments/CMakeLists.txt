@@ -7,6 +7,7 @@ add_executable(tetfront
   cmd_check.cpp
   cmd_mesh.cpp
   cmd_run.cpp
+  cmd_surface.cpp
 )
 target_include_directories(tetfront PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tetfront PRIVATE tetfront_pipeline tetfront_kernel tetfront_kernel_check

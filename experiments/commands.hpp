@@ -15,5 +15,6 @@ int check(const Args& args);
 int mesh(const Args& args);
 int run(const Args& args);
 int predicates(const Args& args);
+int surface(const Args& args);
 
 }  // namespace tetfront::cli

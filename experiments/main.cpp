@@ -19,6 +19,7 @@ constexpr Command kCommands[] = {
     {"info", "check a surface: closed, manifold, oriented, no self-intersections", tetfront::cli::info},
     {"mesh", "mesh the volume bounded by a surface", tetfront::cli::mesh},
     {"check", "certify a tet mesh and report its quality", tetfront::cli::check},
+    {"surface", "write a built-in surface (box, sphere) to a file", tetfront::cli::surface},
     {"run", "run an experiment config and write its tables and plot", tetfront::cli::run},
     {"selftest", "check the geometric kernel against its exact oracle", tetfront::cli::selftest},
     {"predicates", "evaluate predicates given as text lines (exact signs)",

@@ -32,6 +32,20 @@ expect 0 "check the aft mesh against its surface" -- "$tetfront" check "$work/cu
 expect 0 "mesh a cube with cgal-mesh3 into VTU" -- "$tetfront" mesh "$data/good/cube.off" -o "$work/cube.vtu"
 has out.txt "tets"
 
+# Built-in surfaces to files: valid, and the AFT closes them with a certified mesh.
+expect 0 "surface box" -- "$tetfront" surface box --n 6 -o "$work/box6.off"
+has out.txt "432 triangles"
+expect 0 "info on the written box" -- "$tetfront" info "$work/box6.off"
+expect 0 "surface sphere as STL" -- "$tetfront" surface sphere --level 2 -o "$work/sphere2.stl"
+expect 0 "info on the written sphere" -- "$tetfront" info "$work/sphere2.stl"
+expect 0 "aft closes the box" -- "$tetfront" mesh "$work/box6.off" -o "$work/box6.mesh" --mesher aft -k 1.2 --leftover "$work/box6_left.off"
+has out.txt "0 front faces left"
+expect 1 "surface refuses an unknown kind" -- "$tetfront" surface cone -o "$work/cone.off"
+has err.txt "unknown surface 'cone'"
+no_file "$work/cone.off" "unknown surface"
+expect 1 "surface refuses a bad size" -- "$tetfront" surface box --n 0 -o "$work/box0.off"
+no_file "$work/box0.off" "bad box size"
+
 # An open surface (one triangle removed): info says why, mesh refuses and writes nothing.
 printf 'OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n' > "$work/open.off"
 expect 1 "info on an open surface" -- "$tetfront" info "$work/open.off"

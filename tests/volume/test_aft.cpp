@@ -1,8 +1,13 @@
 // The advancing front: every result is a certified partial mesh (tets plus leftover front bound
-// the input exactly), for both predicate policies; labels are kept; runs are deterministic.
+// the input exactly), for both predicate policies; labels are kept; runs are deterministic; with
+// its stars and repairs it closes the fronts below completely, with no tet worse than the first
+// round's quality while the repairs are strict.
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "tetfront/kernel/predicates.hpp"
 #include "tetfront/mesh/certificate.hpp"
 #include "tetfront/surface/builtin.hpp"
 #include "tetfront/volume/aft.hpp"
@@ -40,7 +45,45 @@ TEST_P(AftPolicies, StructuredCubeIsCertified) {
   const Outcome x = mesh(box, o);
   report("box(5)", box, x);
   EXPECT_TRUE(x.c.valid) << (x.c.problems.empty() ? "" : x.c.problems.front());
-  EXPECT_GT(x.c.volume, 0.9);  // most of the cube is meshed by the front alone
+  EXPECT_EQ(x.r.leftover.triangles.size(), 0u);
+  EXPECT_EQ(x.c.volume, x.c.enclosed_volume);
+  EXPECT_GE(x.q.q_min, o.min_quality);
+}
+
+TEST_P(AftPolicies, StructuredCubeCloses) {
+  const TriangleSoup box = make_box(9);
+  AftOptions o;
+  o.predicates = GetParam();
+  o.size.k = 1.2;
+  const Outcome x = mesh(box, o);
+  report("box(9)", box, x);
+  EXPECT_TRUE(x.c.valid) << (x.c.problems.empty() ? "" : x.c.problems.front());
+  if (GetParam() == PolicyKind::Exact) {
+    EXPECT_EQ(x.r.leftover.triangles.size(), 0u);
+  } else {
+    // The failsafe filter calls every coplanar configuration uncertain, so on a structured
+    // front it refuses more tets and may leave a little.
+    EXPECT_LE(x.r.leftover.triangles.size(), box.triangles.size() / 20);
+  }
+  EXPECT_GE(x.q.q_min, o.min_quality);
+  // Stars and repairs did the closing: the stuck places were there.
+  EXPECT_GT(x.r.stats.at("stars") + x.r.stats.at("repairs"), 0);
+}
+
+TEST_P(AftPolicies, PlainMethodLeavesACertifiedPartialMesh) {
+  // The paper's method alone (no stars, no repairs) stops where it is stuck; what it leaves
+  // is still exactly the rest of the volume.
+  const TriangleSoup box = make_box(9);
+  AftOptions o;
+  o.predicates = GetParam();
+  o.size.k = 1.2;
+  o.repairs = 0;
+  o.star_faces = 0;
+  o.strict_repairs = 0;
+  const Outcome x = mesh(box, o);
+  report("box(9), plain", box, x);
+  EXPECT_TRUE(x.c.valid) << (x.c.problems.empty() ? "" : x.c.problems.front());
+  EXPECT_EQ(x.r.stats.at("stars"), 0);
   EXPECT_GE(x.q.q_min, o.min_quality);
 }
 
@@ -51,7 +94,64 @@ TEST_P(AftPolicies, SphereIsCertified) {
   const Outcome x = mesh(s, o);
   report("sphere(3)", s, x);
   EXPECT_TRUE(x.c.valid) << (x.c.problems.empty() ? "" : x.c.problems.front());
-  EXPECT_GT(x.c.volume / x.c.enclosed_volume, 0.9);
+  EXPECT_EQ(x.r.leftover.triangles.size(), 0u);
+  EXPECT_GE(x.q.q_min, o.first_round_quality);
+}
+
+/// The Schönhardt polyhedron: a triangular prism with its top turned by 30 degrees and each side
+/// split along the diagonal that makes it reflex. No tet on its own six vertices lies inside it.
+TriangleSoup schoenhardt() {
+  for (int diagonal = 0; diagonal < 2; ++diagonal) {
+    TriangleSoup s;
+    for (int i = 0; i < 3; ++i) {
+      const double a = 2 * 3.14159265358979 * i / 3;
+      s.points.push_back({std::cos(a), std::sin(a), 0});
+    }
+    for (int i = 0; i < 3; ++i) {
+      const double a = 2 * 3.14159265358979 * i / 3 + 3.14159265358979 / 6;
+      s.points.push_back({std::cos(a), std::sin(a), 1});
+    }
+    auto tri = [&](int a, int b, int c) {
+      s.triangles.push_back({{VertexId(a), VertexId(b), VertexId(c)}, 1});
+    };
+    tri(0, 2, 1);  // bottom, outward -z
+    tri(3, 4, 5);  // top, outward +z
+    for (int i = 0; i < 3; ++i) {
+      const int b0 = i, b1 = (i + 1) % 3, t0 = 3 + i, t1 = 3 + (i + 1) % 3;
+      if (diagonal == 0) tri(b0, b1, t1), tri(b0, t1, t0);
+      else tri(b0, b1, t0), tri(b1, t1, t0);
+    }
+    // Keep the split that is not convex: some vertex on the outer side of some face.
+    bool convex = true;
+    for (const Triangle& t : s.triangles)
+      for (std::size_t v = 0; v < s.points.size(); ++v)
+        if (orient3d(s.points[t.v[0].index()], s.points[t.v[1].index()],
+                     s.points[t.v[2].index()], s.points[v]) == Sign::Positive)
+          convex = false;
+    if (!convex) return s;
+  }
+  return {};
+}
+
+TEST(Aft, SchoenhardtPolyhedronNeedsAndGetsASteinerPoint) {
+  const TriangleSoup s = schoenhardt();
+  ASSERT_EQ(s.triangles.size(), 8u);
+  // No tet on the polyhedron's own vertices fits: every one of the 15 is outside or crosses it.
+  AftOptions o;
+  o.repairs = 0;
+  o.star_faces = 0;
+  o.closing = false;
+  o.vicinity = 1e9;  // no new points: the finiteness rule turns every ideal point down
+  const Outcome plain = mesh(s, o);
+  EXPECT_TRUE(plain.c.valid) << (plain.c.problems.empty() ? "" : plain.c.problems.front());
+  EXPECT_EQ(plain.r.mesh.tets.size(), 0u);
+  // The default method closes it.
+  const Outcome x = mesh(s, AftOptions{});
+  report("Schoenhardt", s, x);
+  EXPECT_TRUE(x.c.valid) << (x.c.problems.empty() ? "" : x.c.problems.front());
+  EXPECT_EQ(x.r.leftover.triangles.size(), 0u);
+  EXPECT_GT(x.r.mesh.points.size(), s.points.size());
+  EXPECT_GE(x.q.q_min, AftOptions{}.min_quality);
 }
 
 INSTANTIATE_TEST_SUITE_P(Policies, AftPolicies,
@@ -108,7 +208,7 @@ TEST(Aft, CavityBetweenNestedSurfaces) {
   report("box with cavity", s, x);
   EXPECT_TRUE(x.c.valid) << (x.c.problems.empty() ? "" : x.c.problems.front());
   EXPECT_NEAR(x.c.enclosed_volume, 1 - 0.064, 1e-12);
-  EXPECT_GT(x.c.volume / x.c.enclosed_volume, 0.8);
+  EXPECT_EQ(x.r.leftover.triangles.size(), 0u);
 }
 
 TEST(Aft, RejectsBadOptions) {

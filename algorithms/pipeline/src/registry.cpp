@@ -93,8 +93,15 @@ const std::map<std::string, Strategy<VolumeStage>>& volume_strategies() {
             throw ConfigError(p.where("relax") + ": 'relax' must be in (0, 1)");
           o.vicinity = non_negative(p, "vicinity", o.vicinity);
           o.search_radius = non_negative(p, "search_radius", o.search_radius);
+          o.new_point_weight = non_negative(p, "new_point_weight", o.new_point_weight);
           o.min_front_dihedral_deg = non_negative(p, "min_front_dihedral", o.min_front_dihedral_deg);
           o.max_rounds = int_in(p, "max_rounds", o.max_rounds, 1, 100000);
+          o.repairs = int_in(p, "repairs", o.repairs, 0, 100000);
+          o.closing = p.get_bool("closing", o.closing);
+          o.strict_repairs = int_in(p, "strict_repairs", o.strict_repairs, 0, 100000);
+          o.size_smoothing = non_negative(p, "size_smoothing", o.size_smoothing);
+          o.max_repair_layers = int_in(p, "max_repair_layers", o.max_repair_layers, 0, 100);
+          o.star_faces = int_in(p, "star_faces", o.star_faces, 0, 1000000);
           o.profile = p.get_bool("profile", false);
           p.reject_unknown("aft");
           return [o](const TriangleSoup& s) { return mesh_aft(s, o); };

@@ -4,8 +4,8 @@
 
 namespace tetfront {
 
-FaceOctree::FaceOctree(const Point3& lo, double H, int max_level)
-    : lo_(lo), H_(H), max_level_(max_level) {
+FaceOctree::FaceOctree(const Point3& lo, double H, int max_level, int coarser)
+    : lo_(lo), H_(H), max_level_(max_level), coarser_(std::max(0, coarser)) {
   nodes_.emplace_back();
 }
 
@@ -44,15 +44,16 @@ std::uint32_t FaceOctree::walk(const Point3& centre, int level, int delta, bool 
   return n;
 }
 
-void FaceOctree::insert(std::uint32_t face, const Point3& centre, double radius) {
+void FaceOctree::insert(std::uint32_t face, const Point3& centre, double radius,
+                        const std::array<std::uint32_t, 3>& vertices) {
   if (face >= where_.size()) where_.resize(face + 1);
-  const int level = level_of(radius);
+  const int level = std::max(0, level_of(radius) - coarser_);
   const std::uint32_t n = walk(centre, level, +1, true);
   Entry& e = where_[face];
   e.node = n;
   e.slot = static_cast<std::uint32_t>(nodes_[n].faces.size());
   e.level = static_cast<std::uint32_t>(level);
-  nodes_[n].faces.push_back({centre, radius, face});
+  nodes_[n].faces.push_back({centre, radius, face, vertices});
   ++size_;
 }
 

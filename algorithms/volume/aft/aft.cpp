@@ -7,6 +7,8 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "front_state.hpp"
 #include "tetfront/kernel/measures.hpp"
@@ -35,7 +37,7 @@ struct Stats {
   std::size_t rounds = 0, steps = 0, candidates = 0, new_points = 0;
   std::size_t rejected_orientation = 0, rejected_quality = 0, rejected_intersection = 0,
               rejected_inverted_face = 0, rejected_front_dihedral = 0, visited = 0;
-  std::size_t near_faces = 0, conflict_tests = 0;
+  std::size_t near_faces = 0, conflict_tests = 0, repairs = 0, tets_removed = 0, stars = 0;
   double t_octree = 0, t_intersection = 0, t_update = 0, t_total = 0;
 };
 
@@ -59,8 +61,12 @@ template <class Policy>
 class Aft {
  public:
   Aft(const Front& input, const AftOptions& o) : o_(o), points_(input.points), front_(points_, lo(input), span(input)) {
-    for (const Triangle& t : input.triangles)
-      front_.add({t.v[0].value, t.v[1].value, t.v[2].value}, t.label, true);
+    for (const Triangle& t : input.triangles) {
+      add_face({t.v[0].value, t.v[1].value, t.v[2].value}, t.label, true);
+      input_label_[face_key({t.v[0].value, t.v[1].value, t.v[2].value})] = t.label;
+      input_boundary_.push_back({{t.v[0].value, t.v[1].value, t.v[2].value}, t.label});
+    }
+    input_points_ = points_.size();
     min_cos_dihedral_ = std::cos(o.min_front_dihedral_deg * std::numbers::pi / 180);
     // rho: the shortest input edge. No new point comes closer than rho to a front point, so the
     // smallest vertex distance never decreases and the method ends (the paper's Section 2.1).
@@ -75,20 +81,180 @@ class Aft {
 
   VolumeResult run() {
     const auto t0 = Clock::now();
+    // While the repairs are strict, no tet below the first round's quality is made: a face that
+    // cannot advance well is left for a repair to mesh afresh rather than closed badly.
+    floor_ = o_.strict_repairs > 0 ? std::max(o_.min_quality, o_.first_round_quality) : o_.min_quality;
+    advance_front();
+    close_by_stars();
+    // Repair: when the front is stuck, the tets around what is left are taken out again and
+    // the larger cavity is closed by a star or meshed afresh (new points allowed, thresholds
+    // from the start). Each cycle that does not shrink the leftover takes a wider layer.
+    std::size_t best = front_.alive();
+    int layers = 0;
+    for (int cycle = 0; cycle < o_.repairs && front_.alive() > 0; ++cycle) {
+      ++stats_.repairs;
+      remove_tets_around_front(layers);
+      if (cycle >= o_.strict_repairs) floor_ = o_.min_quality;
+      close_by_stars();
+      if (front_.alive() > 0) {
+        advance_front();
+        close_by_stars();
+      }
+      if (front_.alive() < best) {
+        best = front_.alive();
+        layers = 0;
+      } else {
+        layers = std::min(layers + 1, o_.max_repair_layers);
+      }
+    }
+    stats_.t_total = std::chrono::duration<double>(Clock::now() - t0).count();
+    return result();
+  }
+
+  /// The live front's connected pieces (faces sharing a vertex), each in face order.
+  std::vector<std::vector<std::uint32_t>> front_components() {
+    std::vector<std::uint32_t> parent(points_.size());
+    for (std::uint32_t i = 0; i < parent.size(); ++i) parent[i] = i;
+    auto root = [&](std::uint32_t x) {
+      while (parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    std::vector<std::uint32_t> live;
+    for (std::uint32_t g = 0; g < front_.face_count(); ++g) {
+      const aft::FaceRec& f = front_.face(g);
+      if (!f.alive) continue;
+      live.push_back(g);
+      parent[root(f.v[1])] = root(f.v[0]);
+      parent[root(f.v[2])] = root(f.v[0]);
+    }
+    std::unordered_map<std::uint32_t, std::size_t> index;
+    std::vector<std::vector<std::uint32_t>> out;
+    for (std::uint32_t g : live) {
+      const auto [it, fresh] = index.try_emplace(root(front_.face(g).v[0]), out.size());
+      if (fresh) out.emplace_back();
+      out[it->second].push_back(g);
+    }
+    return out;
+  }
+
+  /// Closes every small piece of the front that is star-shaped from one point: one of its
+  /// vertices or a new point placed to maximise the worst tet's quality.
+  void close_by_stars() {
+    if (o_.star_faces <= 0) return;
+    for (const auto& comp : front_components())
+      if (static_cast<int>(comp.size()) <= o_.star_faces && close_by_star(comp)) ++stats_.stars;
+  }
+
+  bool close_by_star(const std::vector<std::uint32_t>& comp) {
+    std::vector<std::array<std::uint32_t, 3>> faces;
+    std::vector<std::uint32_t> verts;
+    for (std::uint32_t g : comp) {
+      faces.push_back(front_.face(g).v);
+      for (std::uint32_t v : faces.back()) verts.push_back(v);
+    }
+    std::sort(verts.begin(), verts.end());
+    verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+    // The worst quality of the cones from x over the faces not on `apex`.
+    auto worst = [&](const Point3& x, std::uint32_t apex) {
+      double w = INFINITY;
+      for (const auto& f : faces) {
+        if (f[0] == apex || f[1] == apex || f[2] == apex) continue;
+        w = std::min(w, quality(points_[f[0]], points_[f[2]], points_[f[1]], x));
+      }
+      return w;
+    };
+    std::uint32_t best_apex = FrontState::kNone;
+    double best = -INFINITY;
+    for (std::uint32_t v : verts) {
+      const double w = worst(points_[v], v);
+      if (w > best) best = w, best_apex = v;
+    }
+    // A new point: pattern search from the centroid of the piece's vertices.
+    Point3 x{0, 0, 0};
+    for (std::uint32_t v : verts) x = {x.x + points_[v].x, x.y + points_[v].y, x.z + points_[v].z};
+    x = {x.x / verts.size(), x.y / verts.size(), x.z / verts.size()};
+    double step = 0;
+    for (std::uint32_t v : verts) step = std::max(step, std::sqrt(dist2(x, points_[v])));
+    step *= 0.25;
+    double wx = worst(x, FrontState::kNone);
+    for (int it = 0; it < 200 && step > 1e-4 * rho_; ++it) {
+      Point3 next = x;
+      double wn = wx;
+      for (int axis = 0; axis < 3; ++axis)
+        for (double sgn : {-1.0, 1.0}) {
+          Point3 y = x;
+          (axis == 0 ? y.x : axis == 1 ? y.y : y.z) += sgn * step;
+          const double wy = worst(y, FrontState::kNone);
+          if (wy > wn) wn = wy, next = y;
+        }
+      if (wn > wx) x = next, wx = wn;
+      else step *= 0.5;
+    }
+    // Prefer an existing vertex unless the new point is clearly better.
+    const bool use_new = wx * o_.new_point_weight > best;
+    const double q = use_new ? wx : best;
+    if (!(q >= floor_)) return false;
+    const std::uint32_t apex = use_new ? static_cast<std::uint32_t>(points_.size()) : best_apex;
+    const Point3 pd = use_new ? x : points_[best_apex];
+    // No finiteness rule here: a star closes its piece, so it adds one point per piece at most,
+    // and its quality bound keeps the point away from the piece's vertices.
+    // Exact checks: every cone positively oriented and in conflict with no front face.
+    const Vertex vd = vertex(apex, pd);
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+      const auto& f = faces[i];
+      if (f[0] == apex || f[1] == apex || f[2] == apex) continue;
+      const Point3 &pa = points_[f[0]], &pb = points_[f[1]], &pc = points_[f[2]];
+      if (Policy::orient3d(pa, pc, pb, pd).bits != SignSet::of(Sign::Positive).bits) return false;
+      const Point3 C{(pa.x + pb.x + pc.x + pd.x) / 4, (pa.y + pb.y + pc.y + pd.y) / 4,
+                     (pa.z + pb.z + pc.z + pd.z) / 4};
+      double R2 = 0;
+      for (const Point3* p : {&pa, &pb, &pc, &pd}) R2 = std::max(R2, dist2(C, *p));
+      const Vertex va = vertex(f[0], pa), vb = vertex(f[1], pb), vc = vertex(f[2], pc);
+      bool clash = false;
+      front_.octree().query(C, std::sqrt(R2), [&](std::uint32_t g) {
+        if (clash || g == comp[i]) return;
+        const auto& gv = front_.face(g).v;
+        const Vertex x0 = vertex(gv[0], points_[gv[0]]), x1 = vertex(gv[1], points_[gv[1]]),
+                     x2 = vertex(gv[2], points_[gv[2]]);
+        if (tetrahedron_triangle_conflict<Policy>(va, vc, vb, vd, x0, x1, x2)) clash = true;
+      });
+      if (clash) return false;
+    }
+    if (use_new) {
+      points_.push_back(pd);
+      ++stats_.new_points;
+    }
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+      const auto& f = faces[i];
+      if (f[0] == apex || f[1] == apex || f[2] == apex) continue;
+      add_tet(comp[i], f[0], f[1], f[2], apex);
+    }
+    return true;
+  }
+
+ private:
+  /// Rounds of advancing until the front is empty or a round at the lowest threshold, in the
+  /// closing stage, adds nothing.
+  void advance_front() {
     std::size_t added_in_round = 0;
-    threshold_ = std::max(o_.min_quality, o_.first_round_quality);
+    int rounds = 0;
+    threshold_ = std::max(floor_, o_.first_round_quality);
+    closing_ = false;
+    front_.new_round();
     for (;;) {
       const std::uint32_t f = front_.pop_smallest();
       if (f == FrontState::kNone) {
-        const bool can_relax = threshold_ > o_.min_quality || !closing_;
-        if (front_.alive() == 0 || (added_in_round == 0 && !can_relax) ||
-            static_cast<int>(stats_.rounds) + 1 >= o_.max_rounds)
+        // The closing stage comes only once the thresholds may relax to min_quality.
+        const bool may_close = o_.closing && floor_ <= o_.min_quality;
+        const bool can_relax = threshold_ > floor_ || (!closing_ && may_close);
+        if (front_.alive() == 0 || (added_in_round == 0 && !can_relax) || rounds + 1 >= o_.max_rounds)
           break;
         ++stats_.rounds;
+        ++rounds;
         // After the last threshold has had a round of its own, the closing stage begins.
-        if (threshold_ <= o_.min_quality) closing_ = true;
+        if (threshold_ <= floor_ && may_close) closing_ = true;
         added_in_round = 0;
-        threshold_ = std::max(o_.min_quality, threshold_ * o_.relax);
+        threshold_ = std::max(floor_, threshold_ * o_.relax);
         front_.new_round();
         continue;
       }
@@ -100,11 +266,76 @@ class Aft {
         ++stats_.visited;
       }
     }
-    stats_.t_total = std::chrono::duration<double>(Clock::now() - t0).count();
-    return result();
   }
 
- private:
+  /// Takes out every tet with a vertex within `layers` tet layers of the front; with layers = 0
+  /// only the tets on the other side of the front's faces.
+  void remove_tets_around_front(int layers) {
+    if (vertex_tets_.size() < points_.size()) vertex_tets_.resize(points_.size());
+    if (layers == 0) {
+      std::vector<std::uint32_t> doomed;
+      for (std::uint32_t g = 0; g < front_.face_count(); ++g) {
+        const aft::FaceRec& f = front_.face(g);
+        if (!f.alive) continue;
+        for (std::uint32_t t : vertex_tets_[f.v[0]]) {
+          const auto& T = mesh_.tets[t];
+          auto has = [&](std::uint32_t v) {
+            return T[0].value == v || T[1].value == v || T[2].value == v || T[3].value == v;
+          };
+          if (has(f.v[1]) && has(f.v[2])) doomed.push_back(t);
+        }
+      }
+      std::sort(doomed.begin(), doomed.end());
+      doomed.erase(std::unique(doomed.begin(), doomed.end()), doomed.end());
+      for (std::uint32_t t : doomed) remove_tet(t);
+      return;
+    }
+    std::vector<std::uint32_t> ring;
+    std::vector<char> in_ring(points_.size(), 0);
+    for (std::uint32_t g = 0; g < front_.face_count(); ++g)
+      if (front_.face(g).alive)
+        for (std::uint32_t v : front_.face(g).v)
+          if (!in_ring[v]) in_ring[v] = 1, ring.push_back(v);
+    std::vector<std::uint32_t> doomed;
+    std::vector<char> is_doomed(tets_alive_.size(), 0);
+    for (int layer = 0; layer < layers; ++layer) {
+      const std::size_t n = ring.size();
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::uint32_t t : vertex_tets_[ring[i]]) {
+          if (!tets_alive_[t] || is_doomed[t]) continue;
+          is_doomed[t] = 1;
+          doomed.push_back(t);
+          for (VertexId w : mesh_.tets[t])
+            if (!in_ring[w.value]) in_ring[w.value] = 1, ring.push_back(w.value);
+        }
+    }
+    std::sort(doomed.begin(), doomed.end());  // deterministic order
+    for (std::uint32_t t : doomed) remove_tet(t);
+  }
+
+  /// Takes tet t out of the mesh: it becomes part of the region to mesh.
+  void remove_tet(std::uint32_t t) {
+    Timer timer(o_.profile, stats_.t_update);
+    const auto& T = mesh_.tets[t];
+    for (const auto& l : kTetFaces) {
+      // Outward of t: the orientation a front face on it has once t is unmeshed.
+      const std::array<std::uint32_t, 3> s{T[l[0]].value, T[l[1]].value, T[l[2]].value};
+      const std::uint32_t g = front_.find(s[0], s[1], s[2]);
+      if (g != FrontState::kNone) {
+        front_.remove(g);
+      } else {
+        const auto it = input_label_.find(face_key(s));
+        add_face(s, it == input_label_.end() ? 0 : it->second, it != input_label_.end());
+      }
+    }
+    tets_alive_[t] = 0;
+    for (VertexId w : T) {
+      auto& list = vertex_tets_[w.value];
+      list.erase(std::find(list.begin(), list.end(), t));
+    }
+    ++stats_.tets_removed;
+  }
+
   static Point3 lo(const Front& f) {
     Point3 l{INFINITY, INFINITY, INFINITY};
     for (const Point3& p : f.points) l = {std::min(l.x, p.x), std::min(l.y, p.y), std::min(l.z, p.z)};
@@ -115,6 +346,12 @@ class Aft {
     double s = 0;
     for (const Point3& p : f.points) s = std::max({s, p.x - l.x, p.y - l.y, p.z - l.z});
     return s > 0 ? s * (1 + 1e-9) : 1;
+  }
+
+  /// Adds a face to the front with its size h cached.
+  void add_face(const std::array<std::uint32_t, 3>& v, int label, bool original) {
+    const std::uint32_t g = front_.add(v, label, original);
+    front_.face(g).h = size_at(front_.face(g));
   }
 
   double size_at(const aft::FaceRec& f) const {
@@ -139,7 +376,17 @@ class Aft {
     const V3 n = cross(sub(pb, pa), sub(pc, pa));
     const double nn = std::sqrt(dot(n, n));
     if (!(nn > 0)) return false;
-    const double h = size_at(f);
+    double h = f.h;
+    if (o_.size_smoothing > 0 && o_.size.kind == SizeField::Kind::Coarsening) {
+      // A small face among large ones (where fronts met) would start a cascade of ever smaller
+      // tets: its size is raised towards the mean size of the front faces around it.
+      double sum = 0;
+      std::size_t n = 0;
+      for (std::uint32_t v : f.v)
+        for (std::uint32_t g : front_.faces_at(v))
+          if (g != fid) sum += front_.face(g).h, ++n;
+      if (n > 0) h = std::max(h, o_.size_smoothing * sum / double(n));
+    }
     // The ideal point, on the inward normal (the front's normals point out of what is left).
     const Point3 P{f.centre.x - h * n.x / nn, f.centre.y - h * n.y / nn, f.centre.z - h * n.z / nn};
     const Point3 C{(pa.x + pb.x + pc.x + P.x) / 4, (pa.y + pb.y + pc.y + P.y) / 4,
@@ -155,12 +402,12 @@ class Aft {
     const std::uint32_t stamp = static_cast<std::uint32_t>(stats_.steps);
     {
       Timer t(o_.profile, stats_.t_octree);
-      front_.octree().query(C, reach, [&](std::uint32_t g) {
-        if (g != fid) near_.push_back(g);
+      front_.octree().query_items(C, reach, [&](const FaceOctree::Item& e) {
+        if (e.face != fid) near_.push_back(e);
       });
       // Front points near the ideal point, on the inner side of f.
-      for (std::uint32_t g : near_)
-        for (std::uint32_t v : front_.face(g).v) {
+      for (const FaceOctree::Item& g : near_)
+        for (std::uint32_t v : g.v) {
           if (v == a || v == b || v == c) continue;
           const Point3& p = points_[v];
           if (dist2(C, p) > reach * reach) continue;
@@ -202,7 +449,9 @@ class Aft {
         propose({g.x / double(count), g.y / double(count), g.z / double(count)}, closing_rho_);
     }
     if (o_.order == CandidateOrder::Quality) {
-      for (Candidate& k : candidates_) k.q = quality(pa, pc, pb, k.v == new_id ? k.p : points_[k.v]);
+      for (Candidate& k : candidates_)
+        k.q = k.v == new_id ? o_.new_point_weight * quality(pa, pc, pb, k.p)
+                            : quality(pa, pc, pb, points_[k.v]);
       std::stable_sort(candidates_.begin(), candidates_.end(),
                        [](const Candidate& x, const Candidate& y) { return x.q > y.q; });
     } else {
@@ -262,8 +511,7 @@ class Aft {
                       std::min({pa.z, pb.z, pc.z, pd.z})};
       const Point3 hi{std::max({pa.x, pb.x, pc.x, pd.x}), std::max({pa.y, pb.y, pc.y, pd.y}),
                       std::max({pa.z, pb.z, pc.z, pd.z})};
-      for (std::uint32_t g : near_) {
-        const aft::FaceRec& fg = front_.face(g);
+      for (const FaceOctree::Item& fg : near_) {
         const double lim = R + fg.radius;
         if (dist2(C, fg.centre) > lim * lim) continue;  // the balls are apart
         // Disjoint bounding boxes (exact comparisons of the coordinates): no contact at all.
@@ -345,40 +593,64 @@ class Aft {
 
   void add_tet(std::uint32_t fid, std::uint32_t a, std::uint32_t b, std::uint32_t c,
                std::uint32_t d) {
-    Timer t(o_.profile, stats_.t_update);
+    Timer timer(o_.profile, stats_.t_update);
+    const std::uint32_t t = static_cast<std::uint32_t>(mesh_.tets.size());
     mesh_.tets.push_back({VertexId(a), VertexId(c), VertexId(b), VertexId(d)});
-    mesh_.region.push_back(1);
+    tets_alive_.push_back(1);
+    if (vertex_tets_.size() < points_.size()) vertex_tets_.resize(points_.size());
+    for (std::uint32_t v : {a, b, c, d}) vertex_tets_[v].push_back(t);
     retire(fid);
     for (const auto& s : sides(a, b, c, d)) {
       const std::uint32_t g = front_.find(s[0], s[1], s[2]);
       if (g != FrontState::kNone) {
         retire(g);  // checked in suitable(): the tet's outward face, so it closes
       } else {
-        front_.add(s, 0, false);
+        add_face(s, 0, false);
       }
     }
   }
 
-  void retire(std::uint32_t g) {
-    const aft::FaceRec& f = front_.face(g);
-    if (f.original)
-      mesh_.boundary.push_back({{VertexId(f.v[0]), VertexId(f.v[1]), VertexId(f.v[2])}, f.label});
-    front_.remove(g);
-  }
+  void retire(std::uint32_t g) { front_.remove(g); }
 
   VolumeResult result() {
+    // The live tets, and the points they or the leftover front use (points of removed tets
+    // may be used by nothing); input points keep their numbers.
+    std::vector<std::uint32_t> renum(points_.size(), FrontState::kNone);
+    for (std::uint32_t v = 0; v < input_points_; ++v) renum[v] = v;
+    std::vector<Point3> points(points_.begin(), points_.begin() + input_points_);
+    auto use = [&](std::uint32_t v) {
+      if (renum[v] == FrontState::kNone) {
+        renum[v] = static_cast<std::uint32_t>(points.size());
+        points.push_back(points_[v]);
+      }
+      return VertexId(renum[v]);
+    };
     VolumeResult r;
-    r.mesh = std::move(mesh_);
-    r.mesh.points = points_;
-    r.leftover.points = points_;
+    for (std::size_t t = 0; t < mesh_.tets.size(); ++t) {
+      if (!tets_alive_[t]) continue;
+      const auto& T = mesh_.tets[t];
+      r.mesh.tets.push_back({use(T[0].value), use(T[1].value), use(T[2].value), use(T[3].value)});
+      r.mesh.region.push_back(1);
+    }
+    std::unordered_set<FaceKey, FaceKeyHash> left;
     for (std::uint32_t g = 0; g < front_.face_count(); ++g) {
       const aft::FaceRec& f = front_.face(g);
-      if (f.alive)
-        r.leftover.triangles.push_back({{VertexId(f.v[0]), VertexId(f.v[1]), VertexId(f.v[2])}, f.label});
+      if (!f.alive) continue;
+      left.insert(face_key(f.v));
+      r.leftover.triangles.push_back({{use(f.v[0]), use(f.v[1]), use(f.v[2])}, f.label});
     }
+    // The input faces the tets took are the mesh's boundary, with their labels.
+    for (const auto& [key, label] : input_boundary_)
+      if (!left.count(face_key(key)))
+        r.mesh.boundary.push_back({{VertexId(key[0]), VertexId(key[1]), VertexId(key[2])}, label});
+    r.mesh.points = points;
+    r.leftover.points = std::move(points);
     r.surface_kept = true;
     auto& s = r.stats;
     s["tets"] = double(r.mesh.tets.size());
+    s["repairs"] = double(stats_.repairs);
+    s["tets_removed"] = double(stats_.tets_removed);
+    s["stars"] = double(stats_.stars);
     s["new_points"] = double(stats_.new_points);
     s["rounds"] = double(stats_.rounds + 1);
     s["steps"] = double(stats_.steps);
@@ -419,10 +691,16 @@ class Aft {
   Stats stats_;
   double min_cos_dihedral_ = 1;
   double rho_ = 0, closing_rho_ = 0;
-  double threshold_ = 0;            ///< the quality this round demands
+  double threshold_ = 0;
+  double floor_ = 0;  ///< the lowest quality the rounds relax to, and stars accept, now  ///< new_point_weight and vicinity now in force            ///< the quality this round demands
   bool closing_ = false;            ///< the closing stage: more new-point candidates
+  std::unordered_map<FaceKey, int, FaceKeyHash> input_label_;  ///< input faces by vertex set
+  std::vector<std::pair<std::array<std::uint32_t, 3>, int>> input_boundary_;  ///< in input order
+  std::size_t input_points_ = 0;
+  std::vector<char> tets_alive_;
+  std::vector<std::vector<std::uint32_t>> vertex_tets_;
   std::vector<std::uint32_t> seen_;  ///< per vertex, the step that last listed it as a candidate
-  std::vector<std::uint32_t> near_;
+  std::vector<FaceOctree::Item> near_;  ///< the front faces near the current one (copies)
   std::vector<Candidate> candidates_;
 };
 

@@ -24,6 +24,7 @@ struct FaceRec {
   double area = 0;
   Point3 centre{};
   double radius = 0;
+  double h = 0;  ///< the size field at the face (set by the method)
 };
 
 
@@ -39,7 +40,7 @@ class FrontState {
   static constexpr std::uint32_t kNone = 0xffffffffu;
 
   FrontState(std::vector<Point3>& points, const Point3& lo, double H)
-      : points_(points), octree_(lo, H) {}
+      : points_(points), octree_(lo, H, 24, 1) {}
 
   std::uint32_t add(std::array<std::uint32_t, 3> v, int label, bool original) {
     const std::uint32_t id = static_cast<std::uint32_t>(faces_.size());
@@ -59,7 +60,7 @@ class FrontState {
     }
     faces_.push_back(f);
     by_vertices_[face_key(v)] = id;
-    octree_.insert(id, f.centre, f.radius);
+    octree_.insert(id, f.centre, f.radius, v);
     for (std::uint32_t x : v) {
       if (x >= vertex_faces_.size()) vertex_faces_.resize(x + 1);
       vertex_faces_[x].push_back(id);

@@ -16,19 +16,38 @@ namespace tetfront {
 
 class FaceOctree {
  public:
-  /// The cube [lo, lo + H]^3 must contain every face centre; levels stop at max_level.
-  FaceOctree(const Point3& lo, double H, int max_level = 24);
+  /// The cube [lo, lo + H]^3 must contain every face centre; levels stop at max_level. With
+  /// coarser = c > 0 a face is kept c levels above its own (still R <= 2^-n H there): fewer,
+  /// fuller nodes, which on large fronts costs fewer cache misses per query than it adds tests
+  /// (measured in the AFT: 30-40% less query time with c = 1 at 32k and 132k faces).
+  FaceOctree(const Point3& lo, double H, int max_level = 24, int coarser = 0);
 
-  void insert(std::uint32_t face, const Point3& centre, double radius);
+  /// `vertices` is carried along and handed back by query_items (so that a caller need not look
+  /// the face up again: on large fronts that look-up is a cache miss per face).
+  void insert(std::uint32_t face, const Point3& centre, double radius,
+              const std::array<std::uint32_t, 3>& vertices = {});
   void remove(std::uint32_t face);
   bool contains(std::uint32_t face) const {
     return face < where_.size() && where_[face].node != kNone;
   }
   std::size_t size() const { return size_; }
 
+  /// A face as its node keeps it: the ball and the vertices next to the id.
+  struct Item {
+    Point3 centre;
+    double radius;
+    std::uint32_t face;
+    std::array<std::uint32_t, 3> v;
+  };
+
   /// Calls visit(face) for every face with |centre - x| <= r + radius.
   template <class Visit>
   void query(const Point3& x, double r, Visit&& visit) const {
+    query_items(x, r, [&](const Item& e) { visit(e.face); });
+  }
+  /// Calls visit(item) for every face with |centre - x| <= r + radius.
+  template <class Visit>
+  void query_items(const Point3& x, double r, Visit&& visit) const {
     query_node(0, lo_, H_, x, r, visit);  // the root's own faces are tested one by one
   }
 
@@ -37,12 +56,6 @@ class FaceOctree {
 
  private:
   static constexpr std::uint32_t kNone = 0xffffffffu;
-  /// A face as its node keeps it: the ball next to the id, so a query reads one array.
-  struct Item {
-    Point3 centre;
-    double radius;
-    std::uint32_t face;
-  };
   struct Node {
     std::array<std::uint32_t, 8> child;
     /// Faces in each child's subtree, kept here so that empty or distant children are skipped
@@ -68,7 +81,7 @@ class FaceOctree {
     for (const Item& e : node.faces) {
       const double ex = e.centre.x - x.x, ey = e.centre.y - x.y, ez = e.centre.z - x.z;
       const double lim = r + e.radius;
-      if (ex * ex + ey * ey + ez * ez <= lim * lim) visit(e.face);
+      if (ex * ex + ey * ey + ez * ez <= lim * lim) visit(e);
     }
     // Faces below a child have radius <= its size and centres in its cell.
     const double half = size / 2;
@@ -90,6 +103,7 @@ class FaceOctree {
   Point3 lo_;
   double H_;
   int max_level_;
+  int coarser_;
   std::vector<Node> nodes_;
   std::vector<Entry> where_;
   std::size_t size_ = 0;

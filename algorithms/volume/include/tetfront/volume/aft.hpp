@@ -3,15 +3,25 @@
 // The front is a closed set of oriented faces, each with its outward normal pointing out of the
 // region still to be meshed. The smallest unvisited face F = abc is taken from a heap; an ideal
 // point P is placed on the inward normal through its barycentre at the height h of the size
-// field; the candidates for the fourth vertex are P (unless a front point lies within
-// `vicinity * h` of it: the finiteness rule) and the front points near it, tried in order of
-// distance to P or of the quality of the tet they make. A tet is suitable when it is positively
-// oriented, of quality at least `min_quality`, in conflict with no front face near it (exact or
-// failsafe intersection tests, shared vertices understood), and leaves no front dihedral angle
-// below `min_front_dihedral_deg`. The front is then updated: faces of the new tet that are in
-// the front leave it, the others enter it inverted. A face with no suitable tet is marked
-// visited; when every face is visited the marks are cleared and another round starts, until the
-// front is empty or a whole round at the lowest quality threshold adds nothing.
+// field (with coarsening, h is also raised to the mean h of the front faces around F, so that a
+// small face where fronts met does not start a cascade of ever smaller tets); the candidates for
+// the fourth vertex are P (unless a front point lies within `vicinity * h` of it: the finiteness
+// rule) and the front points near it, tried in order of the quality of the tet they make (a new
+// point's quality counted at `new_point_weight`, so existing points are preferred) or of
+// distance. A tet is suitable when it is positively oriented, of quality at least the round's
+// threshold, in conflict with no front face near it (exact or failsafe intersection tests,
+// shared vertices understood), and leaves no front dihedral angle below
+// `min_front_dihedral_deg`. The front is then updated: faces of the new tet that are in the
+// front leave it, the others enter it inverted. A face with no suitable tet is marked visited;
+// when every face is visited the marks are cleared and another round starts with a lower
+// threshold, down to min_quality, then a closing stage with more new-point candidates.
+//
+// Beyond the paper: when the front is stuck, (1) each small piece of it that is star-shaped from
+// one point (one of its vertices, or a new point placed by a pattern search for the best worst
+// quality) is closed by that star, every tet checked exactly; (2) repair cycles take the tets
+// next to what is left out of the mesh again (across the leftover faces first, then whole vertex
+// balls, wider after each cycle that did not shrink the leftover) and mesh the larger cavity
+// afresh. No tet below min_quality is ever made.
 #pragma once
 
 #include "tetfront/kernel/intersection.hpp"
@@ -37,16 +47,36 @@ enum class CandidateOrder { Distance, Quality };
 struct AftOptions {
   PolicyKind predicates = PolicyKind::Exact;
   SizeField size;
-  CandidateOrder order = CandidateOrder::Distance;
-  double min_quality = 1e-3;            ///< never accept tets of lower q_T (degenerate)
+  CandidateOrder order = CandidateOrder::Quality;
+  double min_quality = 1e-2;            ///< never accept tets of lower q_T (degenerate)
   /// The quality demanded in the first round; each round that follows demands `relax` times
   /// less, down to min_quality (good tets first leave a better front for the hard places).
   double first_round_quality = 0.1;
   double relax = 0.3;
-  double vicinity = 0.5;                ///< finiteness rule, as a fraction of h
+  double vicinity = 1.0;                ///< finiteness rule, as a fraction of h
+  /// Quality order: a new point's tet counts this fraction of its quality (existing points are
+  /// preferred: fewer points, a front that closes).
+  double new_point_weight = 0.6;
   double search_radius = 1.6;           ///< candidates within this factor of the tet's radius
   double min_front_dihedral_deg = 8;    ///< front check against acute front dihedral angles
-  int max_rounds = 50;
+  /// After the lowest threshold, a closing stage: no front dihedral check, new points nearer
+  /// the face and at the centre of the points around, kept off only by rho.
+  bool closing = true;
+  int max_rounds = 50;                  ///< per advancing stage
+  /// Repair cycles when the front is stuck: the tets around the leftover are taken out and the
+  /// larger cavity meshed again (0: the plain method, which stops where it is stuck).
+  /// Coarsening: a face's h is at least this fraction of the mean h of the front faces that
+  /// share a vertex with it (0: the face's own h only).
+  double size_smoothing = 1.0;
+  int repairs = 16;
+  /// In the first `strict_repairs` cycles (and the stage before them) no tet below
+  /// first_round_quality is made; after them the thresholds relax down to min_quality.
+  int strict_repairs = 8;
+  int max_repair_layers = 1;  ///< the widest opening: tets within this many layers of the front
+  /// Pieces of a stuck front with at most this many faces are closed by a star from one point
+  /// (one of their vertices, or a new point placed for the best worst quality) when every tet
+  /// of it passes the exact checks (0: never).
+  int star_faces = 256;
   bool profile = false;                 ///< time the phases (octree, intersections, updates)
 };
 
