@@ -38,6 +38,7 @@ struct Stats {
   std::size_t rejected_orientation = 0, rejected_quality = 0, rejected_intersection = 0,
               rejected_inverted_face = 0, rejected_front_dihedral = 0, visited = 0;
   std::size_t near_faces = 0, conflict_tests = 0, repairs = 0, tets_removed = 0, stars = 0;
+  std::size_t left_by_advance = 0;  ///< the front the first advancing stage left (the paper's)
   double t_octree = 0, t_intersection = 0, t_update = 0, t_total = 0;
 };
 
@@ -85,6 +86,7 @@ class Aft {
     // cannot advance well is left for a repair to mesh afresh rather than closed badly.
     floor_ = o_.strict_repairs > 0 ? std::max(o_.min_quality, o_.first_round_quality) : o_.min_quality;
     advance_front();
+    stats_.left_by_advance = front_.alive();
     close_by_stars();
     // Repair: when the front is stuck, the tets around what is left are taken out again and
     // the larger cavity is closed by a star or meshed afresh (new points allowed, thresholds
@@ -196,8 +198,11 @@ class Aft {
     if (!(q >= floor_)) return false;
     const std::uint32_t apex = use_new ? static_cast<std::uint32_t>(points_.size()) : best_apex;
     const Point3 pd = use_new ? x : points_[best_apex];
-    // No finiteness rule here: a star closes its piece, so it adds one point per piece at most,
-    // and its quality bound keeps the point away from the piece's vertices.
+    // The finiteness rule at half the distance: a star closes its piece with one point, and
+    // pieces like the Schoenhardt prism have their only good points nearer than rho.
+    if (use_new)
+      for (std::uint32_t v : verts)
+        if (4 * dist2(pd, points_[v]) < rho_ * rho_) return false;
     // Exact checks: every cone positively oriented and in conflict with no front face.
     const Vertex vd = vertex(apex, pd);
     for (std::size_t i = 0; i < faces.size(); ++i) {
@@ -461,7 +466,28 @@ class Aft {
         return x.d2 < y.d2;
       });
     }
-    for (const Candidate& k : candidates_) {
+    if (try_candidates(fid, a, b, c, 0)) return true;
+    if (!(o_.fallback_keep > 0)) return false;
+    // None fits: new points on the normal nearer the face, kept off the front by a smaller
+    // distance (a dead end costs a repair, which costs far more than these tests).
+    const std::size_t first = candidates_.size();
+    const V3 inward{-n.x / nn, -n.y / nn, -n.z / nn};
+    for (double t : {1.0, 0.7, 0.45})
+      propose({f.centre.x + t * h * inward.x, f.centre.y + t * h * inward.y,
+               f.centre.z + t * h * inward.z}, std::max(rho_, o_.fallback_keep * h));
+    for (std::size_t i = first; i < candidates_.size(); ++i)
+      candidates_[i].q = quality(pa, pc, pb, candidates_[i].p);
+    std::stable_sort(candidates_.begin() + first, candidates_.end(),
+                     [](const Candidate& x, const Candidate& y) { return x.q > y.q; });
+    return try_candidates(fid, a, b, c, first);
+  }
+
+  /// Tries candidates_[from..] in order; adds the first suitable tet.
+  bool try_candidates(std::uint32_t fid, std::uint32_t a, std::uint32_t b, std::uint32_t c,
+                      std::size_t from) {
+    const std::uint32_t new_id = static_cast<std::uint32_t>(points_.size());
+    for (std::size_t i = from; i < candidates_.size(); ++i) {
+      const Candidate& k = candidates_[i];
       ++stats_.candidates;
       const Point3 pd = k.v == new_id ? k.p : points_[k.v];
       if (suitable(fid, a, b, c, k.v, pd)) {
@@ -651,6 +677,7 @@ class Aft {
     s["repairs"] = double(stats_.repairs);
     s["tets_removed"] = double(stats_.tets_removed);
     s["stars"] = double(stats_.stars);
+    s["leftover_before_repairs"] = double(stats_.left_by_advance);
     s["new_points"] = double(stats_.new_points);
     s["rounds"] = double(stats_.rounds + 1);
     s["steps"] = double(stats_.steps);

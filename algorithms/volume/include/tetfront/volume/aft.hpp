@@ -57,6 +57,9 @@ struct AftOptions {
   /// Quality order: a new point's tet counts this fraction of its quality (existing points are
   /// preferred: fewer points, a front that closes).
   double new_point_weight = 0.6;
+  /// When no candidate fits, new points at 1, 0.7 and 0.45 h on the normal are tried, kept off
+  /// the front points by this fraction of h (0: no such fallback).
+  double fallback_keep = 0.4;
   double search_radius = 1.6;           ///< candidates within this factor of the tet's radius
   double min_front_dihedral_deg = 8;    ///< front check against acute front dihedral angles
   /// After the lowest threshold, a closing stage: no front dihedral check, new points nearer
@@ -68,10 +71,10 @@ struct AftOptions {
   /// Coarsening: a face's h is at least this fraction of the mean h of the front faces that
   /// share a vertex with it (0: the face's own h only).
   double size_smoothing = 1.0;
-  int repairs = 16;
+  int repairs = 24;
   /// In the first `strict_repairs` cycles (and the stage before them) no tet below
   /// first_round_quality is made; after them the thresholds relax down to min_quality.
-  int strict_repairs = 8;
+  int strict_repairs = 16;
   int max_repair_layers = 1;  ///< the widest opening: tets within this many layers of the front
   /// Pieces of a stuck front with at most this many faces are closed by a star from one point
   /// (one of their vertices, or a new point placed for the best worst quality) when every tet
