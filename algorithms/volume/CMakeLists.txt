@@ -8,5 +8,5 @@ target_link_libraries(tetfront_volume PUBLIC tetfront_mesh PRIVATE CGAL::CGAL)
 target_compile_options(tetfront_volume PRIVATE -Wall -Wextra)
 
 # The advancing front technique.
-target_sources(tetfront_volume PRIVATE aft/aft.cpp)
+target_sources(tetfront_volume PRIVATE aft/aft.cpp aft/background_size.cpp)
 target_link_libraries(tetfront_volume PUBLIC tetfront_spatial)

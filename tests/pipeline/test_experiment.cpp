@@ -72,6 +72,14 @@ TEST(Experiment, ErrorsNameTheFileAndLine) {
       {"no_mesher.toml", "[source]\nstrategy = \"box\"\n", "missing table [mesher]"},
       {"mesher_key.toml", "[source]\nstrategy = \"box\"\n[mesher]\nstrategy = \"cgal-mesh3\"\ncell = 1\n",
        "mesher_key.toml:5: unknown key 'cell' for strategy 'cgal-mesh3'"},
+      {"no_background.toml", "[source]\nstrategy = \"box\"\n[mesher]\nstrategy = \"aft\"\nsize = \"background\"\n",
+       "no_background.toml:5: size = \"background\" needs 'background'"},
+      {"bad_background.toml", "[source]\nstrategy = \"box\"\n[mesher]\nstrategy = \"aft\"\nsize = \"background\"\nbackground = \"nothere.mesh\"\n",
+       "bad_background.toml:6: "},
+      {"bad_reference.toml", "[source]\nstrategy = \"box\"\n[mesher]\nstrategy = \"aft\"\n[reference]\ncolumns = [\"N_F\", \"N_T\"]\nrows = [[1, 2], [3]]\n",
+       "bad_reference.toml:5: [reference] row 2 has 1 cells for 2 columns"},
+      {"bad_stat_columns.toml", "stat_columns = 3\n[source]\nstrategy = \"box\"\n[mesher]\nstrategy = \"aft\"\n",
+       "bad_stat_columns.toml:1: 'stat_columns' must be an array of strings"},
       {"empty_sweep.toml", "[source]\nstrategy = \"box\"\nn = []\n[mesher]\nstrategy = \"cgal-mesh3\"\n",
        "empty_sweep.toml:3: 'n' is an empty sweep"},
   };
@@ -121,6 +129,42 @@ facet_size = 0.5
   EXPECT_NE(text.find("## Provenance"), std::string::npos);
   EXPECT_NE(text.find("git commit:"), std::string::npos);
   std::ifstream png(out / "quality.png", std::ios::binary);
+  char magic[4] = {};
+  png.read(magic, 4);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+}
+
+TEST(Experiment, WritesStatColumnsTheReferenceAndTheScalingPlot) {
+  const Experiment e = load_experiment(write_config("aft_run.toml", R"toml(name = "aft_run"
+stat_columns = ["repairs", "no_such_stat"]
+[source]
+strategy = "box"
+n = [2, 3]
+[mesher]
+strategy = "aft"
+coarsening = 1.2
+[reference]
+title = "a published table"
+columns = ["N_F", "N_T", "time/N_T (us)"]
+rows = [[48, 50, 200.5], [108, 120, 210]]
+)toml"));
+  const auto records = run_experiment(e, {});
+  ASSERT_EQ(records.size(), 2u);
+  for (const RunRecord& r : records) {
+    EXPECT_TRUE(r.valid) << r.first_problem;
+    EXPECT_TRUE(r.surface_kept);
+    EXPECT_EQ(r.stats.count("repairs"), 1u);
+  }
+  const fs::path out = fs::temp_directory_path() / "tetfront-test-results-aft";
+  fs::remove_all(out);
+  write_results(e, records, out);
+  std::ifstream md(out / "table.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("| q_min | repairs | no_such_stat |"), std::string::npos);
+  EXPECT_NE(text.find("## Reference: a published table"), std::string::npos);
+  EXPECT_NE(text.find("| 108 | 120 | 210 |"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "reference.csv"));
+  std::ifstream png(out / "scaling.png", std::ios::binary);
   char magic[4] = {};
   png.read(magic, 4);
   EXPECT_EQ(std::string(magic + 1, 3), "PNG");

@@ -1,5 +1,6 @@
 # Volume mesher tests.
 add_executable(volume_tests test_aft.cpp
+  test_background_size.cpp
   test_cgal_mesh3.cpp
 )
 target_include_directories(volume_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

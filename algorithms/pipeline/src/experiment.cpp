@@ -5,6 +5,7 @@
 #include <toml++/toml.h>
 
 #include <fstream>
+#include <iomanip>
 #include <functional>
 #include <sstream>
 
@@ -109,6 +110,59 @@ VolumeStage load_mesher(const std::filesystem::path& file, const std::string& st
 }
 
 
+namespace {
+/// A [reference] table: title, note, columns (strings), rows (arrays of numbers or strings, one
+/// entry per column).
+Experiment::Reference read_reference(const std::filesystem::path& file, const toml::node& v) {
+  const std::string where = at(file, v.source());
+  const auto* t = v.as_table();
+  if (!t) throw ConfigError(where + ": [reference] must be a table");
+  Experiment::Reference r;
+  for (const auto& [k, x] : *t) {
+    const std::string key(k.str());
+    const std::string here = at(file, x.source());
+    if (key == "title" || key == "note") {
+      if (!x.is_string()) throw ConfigError(here + ": '" + key + "' must be a string");
+      (key == "title" ? r.title : r.note) = x.as_string()->get();
+    } else if (key == "columns") {
+      const auto* a = x.as_array();
+      if (!a) throw ConfigError(here + ": 'columns' must be an array of strings");
+      for (const auto& c : *a) {
+        if (!c.is_string()) throw ConfigError(here + ": 'columns' must be an array of strings");
+        r.columns.push_back(c.as_string()->get());
+      }
+    } else if (key == "rows") {
+      const auto* a = x.as_array();
+      if (!a) throw ConfigError(here + ": 'rows' must be an array of arrays");
+      for (const auto& row : *a) {
+        const auto* ra = row.as_array();
+        if (!ra) throw ConfigError(at(file, row.source()) + ": each row must be an array");
+        std::vector<std::string> cells;
+        for (const auto& c : *ra) {
+          if (const auto* i = c.as_integer()) cells.push_back(std::to_string(i->get()));
+          else if (const auto* d = c.as_floating_point()) {
+            std::ostringstream os;
+            os << std::setprecision(6) << d->get();
+            cells.push_back(os.str());
+          } else if (const auto* str = c.as_string()) cells.push_back(str->get());
+          else throw ConfigError(at(file, c.source()) + ": a cell must be a number or a string");
+        }
+        r.rows.push_back(std::move(cells));
+      }
+    } else {
+      throw ConfigError(here + ": unknown key '" + key + "' in [reference] (expected title, note, columns, rows)");
+    }
+  }
+  if (r.columns.empty()) throw ConfigError(where + ": [reference] needs 'columns'");
+  for (std::size_t i = 0; i < r.rows.size(); ++i)
+    if (r.rows[i].size() != r.columns.size())
+      throw ConfigError(where + ": [reference] row " + std::to_string(i + 1) + " has " +
+                        std::to_string(r.rows[i].size()) + " cells for " +
+                        std::to_string(r.columns.size()) + " columns");
+  return r;
+}
+}  // namespace
+
 std::string RunPoint::label() const {
   if (sweep.empty()) return "base";
   std::string s;
@@ -135,9 +189,19 @@ Experiment load_experiment(const std::filesystem::path& file) {
       if (!n || n->get() < 1 || n->get() > 1000)
         throw ConfigError(where + ": 'repeats' must be an integer in 1..1000");
       e.repeats = static_cast<int>(n->get());
+    } else if (key == "stat_columns") {
+      const auto* a = v.as_array();
+      if (!a) throw ConfigError(where + ": 'stat_columns' must be an array of strings");
+      for (const auto& x : *a) {
+        if (!x.is_string()) throw ConfigError(where + ": 'stat_columns' must be an array of strings");
+        e.stat_columns.push_back(x.as_string()->get());
+      }
+    } else if (key == "reference") {
+      e.reference = read_reference(file, v);
     } else if (key != "source" && key != "mesher") {
       throw ConfigError(where + ": unknown key '" + key +
-                        "' (expected name, description, repeats, [source], [mesher])");
+                        "' (expected name, description, repeats, stat_columns, [source], [mesher], "
+                        "[reference])");
     }
   }
   const StageTable stages[2] = {read_stage(file, root, "source"), read_stage(file, root, "mesher")};

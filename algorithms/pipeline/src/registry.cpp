@@ -79,10 +79,21 @@ const std::map<std::string, Strategy<VolumeStage>>& volume_strategies() {
             o.size.centre = {p.get_double("centre_x", 0), p.get_double("centre_y", 0),
                              p.get_double("centre_z", 0)};
             if (!(o.size.h0 > 0)) throw ConfigError(p.where("h") + ": size = \"function\" needs h > 0");
+          } else if (size == "background") {
+            std::filesystem::path file = p.get_string("background", "");
+            if (!file.empty() && file.is_relative() && !p.base_dir().empty()) file = p.base_dir() / file;
+            if (file.empty()) throw ConfigError(p.where("size") + ": size = \"background\" needs 'background', a tet mesh file");
+            try {
+              o.size.background = std::make_shared<const BackgroundSize>(read_volume(file));
+            } catch (const std::exception& e) {
+              throw ConfigError(p.where("background") + ": " + e.what());
+            }
+            o.size.kind = SizeField::Kind::Background;
           } else {
-            throw ConfigError(p.where("size") + ": 'size' must be \"coarsening\" or \"function\"");
+            throw ConfigError(p.where("size") + ": 'size' must be \"coarsening\", \"function\" or \"background\"");
           }
-          const std::string order = p.get_string("order", "distance");
+          const std::string order =
+              p.get_string("order", o.order == CandidateOrder::Quality ? "quality" : "distance");
           if (order == "distance") o.order = CandidateOrder::Distance;
           else if (order == "quality") o.order = CandidateOrder::Quality;
           else throw ConfigError(p.where("order") + ": 'order' must be \"distance\" or \"quality\"");

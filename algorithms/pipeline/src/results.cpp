@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iomanip>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -86,9 +87,11 @@ std::vector<std::filesystem::path> write_results(const Experiment& e,
        << e.repeats << " run" << (e.repeats > 1 ? "s" : "") << ", spread is min-max.\n\n|";
     for (const auto& h : heads) md << " " << h << " |";
     for (const auto& c : cols) md << " " << c << " |";
+    for (const auto& c : e.stat_columns) md << " " << c << " |";
     for (const char* h : kHistogramHeads) md << " " << h << " |";
     md << " min dihedral | max dihedral | valid | surface kept |\n|";
-    for (std::size_t i = 0; i < heads.size() + cols.size() + 8 + 4; ++i) md << "---|";
+    for (std::size_t i = 0; i < heads.size() + cols.size() + e.stat_columns.size() + 8 + 4; ++i)
+      md << "---|";
     md << "\n";
     for (std::size_t i = 0; i < records.size(); ++i) {
       const RunRecord& r = records[i];
@@ -100,10 +103,29 @@ std::vector<std::filesystem::path> write_results(const Experiment& e,
          << (r.n_tets ? fmt(1e6 * s.median / double(r.n_tets)) : "-") << " | "
          << fmt(r.volume_fraction, 8) << " | " << r.leftover_faces << " | " << fmt(r.quality.q_min)
          << " |";
+      for (const auto& c : e.stat_columns) {
+        const auto it = r.stats.find(c);
+        md << " " << (it == r.stats.end() ? "-" : fmt(it->second, 6)) << " |";
+      }
       for (std::size_t c : r.quality.above) md << " " << c << " |";
       md << " " << fmt(r.quality.min_dihedral_deg) << " | " << fmt(r.quality.max_dihedral_deg)
          << " | " << (r.valid ? "yes" : "NO: " + r.first_problem) << " | "
          << (r.surface_kept ? "yes" : "no (remeshed)") << " |\n";
+    }
+    const auto& ref = e.reference;
+    if (!ref.columns.empty()) {
+      md << "\n## Reference: " << ref.title << "\n\n";
+      if (!ref.note.empty()) md << ref.note << "\n\n";
+      md << "|";
+      for (const auto& c : ref.columns) md << " " << c << " |";
+      md << "\n|";
+      for (std::size_t i = 0; i < ref.columns.size(); ++i) md << "---|";
+      md << "\n";
+      for (const auto& row : ref.rows) {
+        md << "|";
+        for (const auto& c : row) md << " " << c << " |";
+        md << "\n";
+      }
     }
     utsname u{};
     uname(&u);
@@ -126,6 +148,7 @@ std::vector<std::filesystem::path> write_results(const Experiment& e,
     for (const auto& h : heads) csv << h << ",";
     csv << "N_F,N_V,N_T,time_median_s,time_min_s,time_max_s,time_per_tet_s,volume_fraction,"
            "leftover_faces,q_min,q_mean";
+    for (const auto& c : e.stat_columns) csv << "," << c;
     for (const char* h : kHistogramHeads) csv << "," << h;
     csv << ",min_dihedral_deg,max_dihedral_deg,valid,surface_kept\n";
     for (std::size_t i = 0; i < records.size(); ++i) {
@@ -136,6 +159,11 @@ std::vector<std::filesystem::path> write_results(const Experiment& e,
           << "," << s.max << "," << (r.n_tets ? s.median / double(r.n_tets) : 0.0) << ","
           << r.volume_fraction << "," << r.leftover_faces << "," << r.quality.q_min << ","
           << r.quality.q_mean;
+      for (const auto& c : e.stat_columns) {
+        const auto it = r.stats.find(c);
+        csv << ",";
+        if (it != r.stats.end()) csv << it->second;
+      }
       for (std::size_t c : r.quality.above) csv << "," << c;
       csv << "," << r.quality.min_dihedral_deg << "," << r.quality.max_dihedral_deg << ","
           << (r.valid ? 1 : 0) << "," << (r.surface_kept ? 1 : 0) << "\n";
@@ -163,6 +191,30 @@ std::vector<std::filesystem::path> write_results(const Experiment& e,
     throw std::runtime_error("the quality plot failed: " + plot +
                              " (needs Debian's python3-matplotlib; run scripts/install-deps)");
   written.push_back(dir / "quality.png");
+
+  if (!e.reference.columns.empty()) {
+    write_file_atomically(dir / "reference.csv", [&](std::ostream& csv) {
+      for (std::size_t i = 0; i < e.reference.columns.size(); ++i)
+        csv << (i ? "," : "") << '"' << e.reference.columns[i] << '"';
+      csv << "\n";
+      for (const auto& row : e.reference.rows) {
+        for (std::size_t i = 0; i < row.size(); ++i) csv << (i ? "," : "") << '"' << row[i] << '"';
+        csv << "\n";
+      }
+    });
+    written.push_back(dir / "reference.csv");
+  }
+  // Time per tet against front size, when the front size varies: the paper's Table 1 shape.
+  std::set<std::size_t> sizes;
+  for (const RunRecord& r : records) sizes.insert(r.n_faces);
+  if (sizes.size() > 1) {
+    const std::string cmd = std::string("/usr/bin/python3 '") + TETFRONT_SOURCE_DIR +
+                            "/scripts/plot-scaling' '" + dir.string() + "' '" + e.name + "'";
+    if (std::system(cmd.c_str()) != 0)
+      throw std::runtime_error("the scaling plot failed: " + cmd +
+                               " (needs Debian's python3-matplotlib; run scripts/install-deps)");
+    written.push_back(dir / "scaling.png");
+  }
   return written;
 }
 

@@ -72,6 +72,7 @@ std::vector<RunRecord> run_experiment(const Experiment& e, const RunOptions& o) 
     r.n_tets = result.mesh.tets.size();
     r.n_vertices = result.mesh.points.size();
     r.leftover_faces = result.leftover.triangles.size();
+    r.stats = result.stats;
     r.surface_kept = result.surface_kept;
     // A mesher that keeps the surface is certified against it (with its leftover front); one
     // that remeshes it, against its own boundary.

@@ -364,6 +364,7 @@ class Aft {
     switch (s.kind) {
       case SizeField::Kind::Constant: return s.h0;
       case SizeField::Kind::Graded: return s.h0 + s.gradient * std::sqrt(dist2(f.centre, s.centre));
+      case SizeField::Kind::Background: return s.background->at(f.centre);
       case SizeField::Kind::Coarsening: break;
     }
     const Point3 &a = points_[f.v[0]], &b = points_[f.v[1]], &c = points_[f.v[2]];
@@ -734,7 +735,10 @@ class Aft {
 }  // namespace
 
 VolumeResult mesh_aft(const Front& front, const AftOptions& options) {
-  if (options.size.kind != SizeField::Kind::Coarsening && !(options.size.h0 > 0))
+  if (options.size.kind == SizeField::Kind::Background && !options.size.background)
+    throw std::invalid_argument("aft: a background size field needs a background mesh");
+  if ((options.size.kind == SizeField::Kind::Constant || options.size.kind == SizeField::Kind::Graded) &&
+      !(options.size.h0 > 0))
     throw std::invalid_argument("aft: a size function needs h0 > 0");
   if (options.size.kind == SizeField::Kind::Coarsening && !(options.size.k > 0))
     throw std::invalid_argument("aft: the coarsening factor must be positive");

@@ -10,12 +10,18 @@
 //   [mesher]
 //   strategy = "cgal-mesh3"
 //   cell_size = 0.2
+//   stat_columns = ["repairs"]  # (top level) mesher statistics shown as extra columns
+//   [reference]                 # another package's published numbers, set beside ours
+//   title = "the paper's Table 1"
+//   columns = ["N_F", "N_T", "time/N_T (us)"]
+//   rows = [[132, 132, 227.3], ...]
 //
 // Loading checks everything (unknown keys, unknown strategies, wrong types: errors name the file
 // and line) before any run.
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -40,6 +46,12 @@ struct Experiment {
   int repeats = 1;
   std::vector<RunPoint> points;
   std::vector<std::string> sweep_keys;  ///< the swept parameters, in order of appearance
+  std::vector<std::string> stat_columns;  ///< mesher statistics shown as columns
+  struct Reference {
+    std::string title, note;
+    std::vector<std::string> columns;
+    std::vector<std::vector<std::string>> rows;
+  } reference;  ///< empty columns: none
 };
 
 Experiment load_experiment(const std::filesystem::path& file);
@@ -58,6 +70,7 @@ struct RunRecord {
   bool surface_kept = true, valid = false;
   std::string first_problem;          ///< the certificate's first complaint, if any
   QualityReport quality;
+  std::map<std::string, double> stats;  ///< the mesher's statistics (last repeat)
   std::vector<std::size_t> log_q_histogram;  ///< counts per bin of log10 q in [-8, 0], 32 bins,
                                              ///< plus a first bin for q <= 1e-8
 };

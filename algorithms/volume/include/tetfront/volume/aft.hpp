@@ -25,6 +25,9 @@
 #pragma once
 
 #include "tetfront/kernel/intersection.hpp"
+#include <memory>
+
+#include "tetfront/volume/background_size.hpp"
 #include "tetfront/volume/result.hpp"
 
 namespace tetfront {
@@ -34,12 +37,14 @@ struct SizeField {
     Coarsening,  ///< h from the face: cbrt((a^3 + b^3 + c^3) / 3) * k * sqrt(2/3)
     Constant,    ///< h = h0
     Graded,      ///< h = h0 + gradient * |x - centre|
+    Background,  ///< h from a background mesh (mean edge lengths, interpolated)
   };
   Kind kind = Kind::Coarsening;
   double k = 1.0;
   double h0 = 0;
   double gradient = 0;
   Point3 centre{};
+  std::shared_ptr<const BackgroundSize> background;  ///< for Kind::Background
 };
 
 enum class CandidateOrder { Distance, Quality };
