@@ -83,15 +83,29 @@ class FaceOctree {
       const double lim = r + e.radius;
       if (ex * ex + ey * ey + ez * ez <= lim * lim) visit(e);
     }
-    // Faces below a child have radius <= its size and centres in its cell.
+    // Faces below a child have radius <= its size and centres in its cell. The children to
+    // visit are found first and their memory prefetched, so that the cache misses of a large
+    // tree overlap instead of following one another.
     const double half = size / 2;
     const double reach = r + half;
+    int visit_list[8], count = 0;
     for (int i = 0; i < 8; ++i) {
       if (node.below[i] == 0) continue;
+      const double cx = lo.x + (i & 1 ? half : 0), cy = lo.y + (i & 2 ? half : 0),
+                   cz = lo.z + (i & 4 ? half : 0);
+      const double dx = gap(cx, half, x.x), dy = gap(cy, half, x.y), dz = gap(cz, half, x.z);
+      if (dx * dx + dy * dy + dz * dz > reach * reach) continue;
+      visit_list[count++] = i;
+      __builtin_prefetch(&nodes_[node.child[i]]);
+    }
+    for (int k = 0; k < count; ++k) {
+      const Node& c = nodes_[node.child[visit_list[k]]];
+      if (!c.faces.empty()) __builtin_prefetch(c.faces.data());
+    }
+    for (int k = 0; k < count; ++k) {
+      const int i = visit_list[k];
       const Point3 clo{lo.x + (i & 1 ? half : 0), lo.y + (i & 2 ? half : 0),
                        lo.z + (i & 4 ? half : 0)};
-      const double dx = gap(clo.x, half, x.x), dy = gap(clo.y, half, x.y), dz = gap(clo.z, half, x.z);
-      if (dx * dx + dy * dy + dz * dz > reach * reach) continue;
       query_node(node.child[i], clo, half, x, r, visit);
     }
   }
