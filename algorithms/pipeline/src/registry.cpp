@@ -109,6 +109,7 @@ const std::map<std::string, Strategy<VolumeStage>>& volume_strategies() {
           o.max_rounds = int_in(p, "max_rounds", o.max_rounds, 1, 100000);
           o.repairs = int_in(p, "repairs", o.repairs, 0, 100000);
           o.closing = p.get_bool("closing", o.closing);
+          o.heap_area_class = non_negative(p, "heap_area_class", o.heap_area_class);
           o.fallback_keep = non_negative(p, "fallback_keep", o.fallback_keep);
           o.strict_repairs = int_in(p, "strict_repairs", o.strict_repairs, 0, 100000);
           o.size_smoothing = non_negative(p, "size_smoothing", o.size_smoothing);

@@ -61,7 +61,7 @@ class Timer {
 template <class Policy>
 class Aft {
  public:
-  Aft(const Front& input, const AftOptions& o) : o_(o), points_(input.points), front_(points_, lo(input), span(input)) {
+  Aft(const Front& input, const AftOptions& o) : o_(o), points_(input.points), front_(points_, lo(input), span(input), o.heap_area_class) {
     for (const Triangle& t : input.triangles) {
       add_face({t.v[0].value, t.v[1].value, t.v[2].value}, t.label, true);
       input_label_[face_key({t.v[0].value, t.v[1].value, t.v[2].value})] = t.label;

@@ -39,8 +39,10 @@ class FrontState {
  public:
   static constexpr std::uint32_t kNone = 0xffffffffu;
 
-  FrontState(std::vector<Point3>& points, const Point3& lo, double H)
-      : points_(points), octree_(lo, H, 24, 1) {}
+  /// area_class > 1: the heap orders faces by classes of areas within that factor and, within
+  /// a class, along a Morton curve (see key()); otherwise strictly by area.
+  FrontState(std::vector<Point3>& points, const Point3& lo, double H, double area_class)
+      : points_(points), octree_(lo, H, 24, 1), lo_(lo), H_(H), area_class_(area_class) {}
 
   std::uint32_t add(std::array<std::uint32_t, 3> v, int label, bool original) {
     const std::uint32_t id = static_cast<std::uint32_t>(faces_.size());
@@ -65,7 +67,7 @@ class FrontState {
       if (x >= vertex_faces_.size()) vertex_faces_.resize(x + 1);
       vertex_faces_[x].push_back(id);
     }
-    heap_.push({f.area, id});
+    heap_.push({key(f), id});
     ++alive_;
     return id;
   }
@@ -103,7 +105,7 @@ class FrontState {
     for (std::uint32_t id = 0; id < faces_.size(); ++id)
       if (faces_[id].alive) {
         faces_[id].visited = false;
-        heap_.push({faces_[id].area, id});
+        heap_.push({key(faces_[id]), id});
       }
   }
 
@@ -116,6 +118,21 @@ class FrontState {
   const FaceOctree& octree() const { return octree_; }
 
  private:
+  /// The heap's order: by area, or (area_class > 1) by classes of areas within a factor
+  /// area_class and, within a class, along a Morton curve of the centres. Nearly the paper's
+  /// smallest-first order, but consecutive steps stay near each other: on large fronts the
+  /// octree's memory is then mostly in cache (query time halved on cube_u_m107).
+  double key(const FaceRec& f) const {
+    if (!(area_class_ > 1)) return f.area;
+    const double c = std::floor(std::log(f.area) / std::log(area_class_));
+    const double u[3] = {(f.centre.x - lo_.x) / H_, (f.centre.y - lo_.y) / H_, (f.centre.z - lo_.z) / H_};
+    std::uint64_t m = 0;
+    std::uint32_t q[3];
+    for (int d = 0; d < 3; ++d) q[d] = static_cast<std::uint32_t>(std::clamp(u[d], 0.0, 1.0) * 1023.0);
+    for (int b = 9; b >= 0; --b)
+      for (int d = 0; d < 3; ++d) m = (m << 1) | ((q[d] >> b) & 1u);
+    return c * 1073741824.0 + double(m);  // 2^30 Morton codes per class
+  }
   using HeapItem = std::pair<double, std::uint32_t>;
   std::vector<Point3>& points_;
   std::vector<FaceRec> faces_;
@@ -123,6 +140,9 @@ class FrontState {
   std::vector<std::vector<std::uint32_t>> vertex_faces_;
   std::priority_queue<HeapItem, std::vector<HeapItem>, std::greater<HeapItem>> heap_;
   FaceOctree octree_;
+  Point3 lo_;
+  double H_;
+  double area_class_;
   std::size_t alive_ = 0;
 };
 

@@ -53,6 +53,9 @@ struct AftOptions {
   PolicyKind predicates = PolicyKind::Exact;
   SizeField size;
   CandidateOrder order = CandidateOrder::Quality;
+  /// The heap: faces by classes of area within this factor, along a Morton curve within a
+  /// class (<= 1: strictly smallest area first, the paper's order).
+  double heap_area_class = 1.2;
   double min_quality = 1e-2;            ///< never accept tets of lower q_T (degenerate)
   /// The quality demanded in the first round; each round that follows demands `relax` times
   /// less, down to min_quality (good tets first leave a better front for the hard places).
