@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tetfront/kernel/types.hpp"
+#include "face_table.hpp"
 #include "tetfront/mesh/face_key.hpp"
 #include "tetfront/spatial/face_octree.hpp"
 
@@ -25,6 +26,7 @@ struct FaceRec {
   Point3 centre{};
   double radius = 0;
   double h = 0;  ///< the size field at the face (set by the method)
+  std::uint32_t generation = 0;  ///< bumped when the slot is reused (stale heap entries)
 };
 
 
@@ -45,7 +47,7 @@ class FrontState {
       : points_(points), octree_(lo, H, 24, 1), lo_(lo), H_(H), area_class_(area_class) {}
 
   std::uint32_t add(std::array<std::uint32_t, 3> v, int label, bool original) {
-    const std::uint32_t id = static_cast<std::uint32_t>(faces_.size());
+    std::uint32_t id = static_cast<std::uint32_t>(faces_.size());
     FaceRec f;
     f.v = v;
     f.label = label;
@@ -60,14 +62,23 @@ class FrontState {
       const double dx = p->x - f.centre.x, dy = p->y - f.centre.y, dz = p->z - f.centre.z;
       f.radius = std::max(f.radius, std::sqrt(dx * dx + dy * dy + dz * dz));
     }
-    faces_.push_back(f);
-    by_vertices_[face_key(v)] = id;
+    // Dead slots are reused (most recently freed first), so the records of the live front stay
+    // few and near each other in memory.
+    if (!free_.empty()) {
+      id = free_.back();
+      free_.pop_back();
+      f.generation = faces_[id].generation + 1;
+      faces_[id] = f;
+    } else {
+      faces_.push_back(f);
+    }
+    by_vertices_.set(face_key(v), id);
     octree_.insert(id, f.centre, f.radius, v);
     for (std::uint32_t x : v) {
       if (x >= vertex_faces_.size()) vertex_faces_.resize(x + 1);
       vertex_faces_[x].push_back(id);
     }
-    heap_.push({key(f), id});
+    heap_.push({key(f), id, f.generation});
     ++alive_;
     return id;
   }
@@ -81,21 +92,22 @@ class FrontState {
       auto& list = vertex_faces_[x];
       list.erase(std::find(list.begin(), list.end(), id));
     }
+    free_.push_back(id);
     --alive_;
   }
 
   /// The live face on the vertex set {a, b, c}, whatever its orientation, or kNone.
   std::uint32_t find(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
-    const auto it = by_vertices_.find(face_key({a, b, c}));
-    return it == by_vertices_.end() ? kNone : it->second;
+    return by_vertices_.get(face_key({a, b, c}));
   }
 
   /// The smallest live, unvisited face, or kNone.
   std::uint32_t pop_smallest() {
     while (!heap_.empty()) {
-      const std::uint32_t id = heap_.top().second;
+      const HeapItem top = heap_.top();
       heap_.pop();
-      if (faces_[id].alive && !faces_[id].visited) return id;
+      const FaceRec& f = faces_[top.id];
+      if (f.alive && f.generation == top.generation && !f.visited) return top.id;
     }
     return kNone;
   }
@@ -105,7 +117,7 @@ class FrontState {
     for (std::uint32_t id = 0; id < faces_.size(); ++id)
       if (faces_[id].alive) {
         faces_[id].visited = false;
-        heap_.push({key(faces_[id]), id});
+        heap_.push({key(faces_[id]), id, faces_[id].generation});
       }
   }
 
@@ -133,10 +145,15 @@ class FrontState {
       for (int d = 0; d < 3; ++d) m = (m << 1) | ((q[d] >> b) & 1u);
     return c * 1073741824.0 + double(m);  // 2^30 Morton codes per class
   }
-  using HeapItem = std::pair<double, std::uint32_t>;
+  struct HeapItem {
+    double key;
+    std::uint32_t id, generation;
+    bool operator>(const HeapItem& o) const { return key != o.key ? key > o.key : id > o.id; }
+  };
   std::vector<Point3>& points_;
   std::vector<FaceRec> faces_;
-  std::unordered_map<FaceKey, std::uint32_t, FaceKeyHash> by_vertices_;
+  FaceTable by_vertices_;
+  std::vector<std::uint32_t> free_;  ///< dead face slots
   std::vector<std::vector<std::uint32_t>> vertex_faces_;
   std::priority_queue<HeapItem, std::vector<HeapItem>, std::greater<HeapItem>> heap_;
   FaceOctree octree_;
