@@ -34,7 +34,8 @@ std::string git_commit() {
   const std::string dir = TETFRONT_SOURCE_DIR;
   std::string commit = run_command("git -C '" + dir + "' rev-parse --short=12 HEAD 2>/dev/null");
   if (commit.empty()) return "unknown (not a git checkout)";
-  if (!run_command("git -C '" + dir + "' status --porcelain --untracked-files=no 2>/dev/null").empty())
+  // Changes to results/ itself (an earlier run's tables) do not make the code uncommitted.
+  if (!run_command("git -C '" + dir + "' status --porcelain --untracked-files=no -- . ':!results' 2>/dev/null").empty())
     commit += " (with uncommitted changes)";
   return commit;
 }
