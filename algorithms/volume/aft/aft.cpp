@@ -33,6 +33,17 @@ double dist2(const Point3& a, const Point3& b) {
   return dot(d, d);
 }
 
+/// The circumscribing ball about the vertex centroid (centre and squared radius) of a tet.
+struct Ball {
+  Point3 c;
+  double r2;
+};
+Ball ball(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
+  Ball s{{(a.x + b.x + c.x + d.x) / 4, (a.y + b.y + c.y + d.y) / 4, (a.z + b.z + c.z + d.z) / 4}, 0};
+  for (const Point3* p : {&a, &b, &c, &d}) s.r2 = std::max(s.r2, dist2(s.c, *p));
+  return s;
+}
+
 struct Stats {
   std::size_t rounds = 0, steps = 0, candidates = 0, new_points = 0;
   std::size_t rejected_orientation = 0, rejected_quality = 0, rejected_intersection = 0,
@@ -75,9 +86,6 @@ class Aft {
     for (const Triangle& t : input.triangles)
       for (int i = 0; i < 3; ++i)
         rho_ = std::min(rho_, std::sqrt(dist2(points_[t.v[i].index()], points_[t.v[(i + 1) % 3].index()])));
-    // Small cavities left at the end may need a point nearer than rho to their vertices; a
-    // smaller bound still bounds the number of points, so the method still ends.
-    closing_rho_ = rho_;
   }
 
   VolumeResult run() {
@@ -204,24 +212,16 @@ class Aft {
       for (std::uint32_t v : verts)
         if (4 * dist2(pd, points_[v]) < rho_ * rho_) return false;
     // Exact checks: every cone positively oriented and in conflict with no front face.
-    const Vertex vd = vertex(apex, pd);
     for (std::size_t i = 0; i < faces.size(); ++i) {
       const auto& f = faces[i];
       if (f[0] == apex || f[1] == apex || f[2] == apex) continue;
-      const Point3 &pa = points_[f[0]], &pb = points_[f[1]], &pc = points_[f[2]];
-      if (Policy::orient3d(pa, pc, pb, pd).bits != SignSet::of(Sign::Positive).bits) return false;
-      const Point3 C{(pa.x + pb.x + pc.x + pd.x) / 4, (pa.y + pb.y + pc.y + pd.y) / 4,
-                     (pa.z + pb.z + pc.z + pd.z) / 4};
-      double R2 = 0;
-      for (const Point3* p : {&pa, &pb, &pc, &pd}) R2 = std::max(R2, dist2(C, *p));
-      const Vertex va = vertex(f[0], pa), vb = vertex(f[1], pb), vc = vertex(f[2], pc);
+      if (Policy::orient3d(points_[f[0]], points_[f[2]], points_[f[1]], pd).bits !=
+          SignSet::of(Sign::Positive).bits)
+        return false;
+      const Probe tet = probe(f[0], f[1], f[2], apex, pd, false);
       bool clash = false;
-      front_.octree().query(C, std::sqrt(R2), [&](std::uint32_t g) {
-        if (clash || g == comp[i]) return;
-        const auto& gv = front_.face(g).v;
-        const Vertex x0 = vertex(gv[0], points_[gv[0]]), x1 = vertex(gv[1], points_[gv[1]]),
-                     x2 = vertex(gv[2], points_[gv[2]]);
-        if (tetrahedron_triangle_conflict<Policy>(va, vc, vb, vd, x0, x1, x2)) clash = true;
+      front_.octree().query_items(tet.centre, tet.radius, [&](const FaceOctree::Item& g) {
+        if (!clash && g.face != comp[i] && conflicts(tet, g)) clash = true;
       });
       if (clash) return false;
     }
@@ -393,12 +393,16 @@ class Aft {
           if (g != fid) sum += front_.face(g).h, ++n;
       if (n > 0) h = std::max(h, o_.size_smoothing * sum / double(n));
     }
-    // The ideal point, on the inward normal (the front's normals point out of what is left).
+    // The ideal point, on the inward normal (the front's normals point out of what is left);
+    // on_normal(s): the point at height s on it, for the other new-point candidates.
     const Point3 P{f.centre.x - h * n.x / nn, f.centre.y - h * n.y / nn, f.centre.z - h * n.z / nn};
-    const Point3 C{(pa.x + pb.x + pc.x + P.x) / 4, (pa.y + pb.y + pc.y + P.y) / 4,
-                   (pa.z + pb.z + pc.z + P.z) / 4};
-    double R2 = 0;
-    for (const Point3* p : {&pa, &pb, &pc, &P}) R2 = std::max(R2, dist2(C, *p));
+    const V3 inward{-n.x / nn, -n.y / nn, -n.z / nn};
+    auto on_normal = [&](double s) {
+      return Point3{f.centre.x + s * inward.x, f.centre.y + s * inward.y, f.centre.z + s * inward.z};
+    };
+    const Ball tet = ball(pa, pb, pc, P);
+    const Point3& C = tet.c;
+    const double R2 = tet.r2;
     const double keep_off = std::max(rho_, o_.vicinity * h);
     // Covers the candidates' tets and the keep-off ball around P.
     const double reach = std::max(o_.search_radius * std::sqrt(R2), std::sqrt(R2) + keep_off);
@@ -439,10 +443,7 @@ class Aft {
     };
     propose(P, keep_off);
     if (closing_) {
-      const V3 inward{-n.x / nn, -n.y / nn, -n.z / nn};
-      for (double t : {0.6, 0.35})
-        propose({f.centre.x + t * h * inward.x, f.centre.y + t * h * inward.y,
-                 f.centre.z + t * h * inward.z}, closing_rho_);
+      for (double t : {0.6, 0.35}) propose(on_normal(t * h), rho_);
       Point3 g{pa.x + pb.x + pc.x, pa.y + pb.y + pc.y, pa.z + pb.z + pc.z};
       std::size_t count = 3;
       for (std::size_t i = 0; i < existing; ++i) {
@@ -452,7 +453,7 @@ class Aft {
         ++count;
       }
       if (count > 3)
-        propose({g.x / double(count), g.y / double(count), g.z / double(count)}, closing_rho_);
+        propose({g.x / double(count), g.y / double(count), g.z / double(count)}, rho_);
     }
     if (o_.order == CandidateOrder::Quality) {
       for (Candidate& k : candidates_)
@@ -472,10 +473,7 @@ class Aft {
     // None fits: new points on the normal nearer the face, kept off the front by a smaller
     // distance (a dead end costs a repair, which costs far more than these tests).
     const std::size_t first = candidates_.size();
-    const V3 inward{-n.x / nn, -n.y / nn, -n.z / nn};
-    for (double t : {1.0, 0.7, 0.45})
-      propose({f.centre.x + t * h * inward.x, f.centre.y + t * h * inward.y,
-               f.centre.z + t * h * inward.z}, std::max(rho_, o_.fallback_keep * h));
+    for (double t : {1.0, 0.7, 0.45}) propose(on_normal(t * h), std::max(rho_, o_.fallback_keep * h));
     for (std::size_t i = first; i < candidates_.size(); ++i)
       candidates_[i].q = quality(pa, pc, pb, candidates_[i].p);
     std::stable_sort(candidates_.begin() + first, candidates_.end(),
@@ -503,6 +501,43 @@ class Aft {
     return false;
   }
 
+  /// A candidate tet (a, c, b, d) ready for conflict tests against front faces. Without
+  /// `box_filter` its bounding box is unbounded, so no face is skipped for a disjoint box (the
+  /// stars test so: with failsafe predicates that keeps their uncertain answers as they were).
+  struct Probe {
+    Vertex va, vb, vc, vd;
+    Point3 centre, lo, hi;
+    double radius;
+  };
+  Probe probe(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
+              const Point3& pd, bool box_filter = true) const {
+    const Point3 &pa = points_[a], &pb = points_[b], &pc = points_[c];
+    const Ball s = ball(pa, pb, pc, pd);
+    Probe t{vertex(a, pa), vertex(b, pb), vertex(c, pc), vertex(d, pd), s.c,
+            {-INFINITY, -INFINITY, -INFINITY}, {INFINITY, INFINITY, INFINITY}, std::sqrt(s.r2)};
+    if (box_filter) {
+      t.lo = {std::min({pa.x, pb.x, pc.x, pd.x}), std::min({pa.y, pb.y, pc.y, pd.y}),
+              std::min({pa.z, pb.z, pc.z, pd.z})};
+      t.hi = {std::max({pa.x, pb.x, pc.x, pd.x}), std::max({pa.y, pb.y, pc.y, pd.y}),
+              std::max({pa.z, pb.z, pc.z, pd.z})};
+    }
+    return t;
+  }
+  /// The tet is in conflict with front face g (balls and bounding boxes first).
+  bool conflicts(const Probe& t, const FaceOctree::Item& g) {
+    const double lim = t.radius + g.radius;
+    if (dist2(t.centre, g.centre) > lim * lim) return false;  // the balls are apart
+    // Disjoint bounding boxes (exact comparisons of the coordinates): no contact at all.
+    const Point3 &x0 = points_[g.v[0]], &x1 = points_[g.v[1]], &x2 = points_[g.v[2]];
+    if (std::max({x0.x, x1.x, x2.x}) < t.lo.x || std::min({x0.x, x1.x, x2.x}) > t.hi.x ||
+        std::max({x0.y, x1.y, x2.y}) < t.lo.y || std::min({x0.y, x1.y, x2.y}) > t.hi.y ||
+        std::max({x0.z, x1.z, x2.z}) < t.lo.z || std::min({x0.z, x1.z, x2.z}) > t.hi.z)
+      return false;
+    ++stats_.conflict_tests;
+    return tetrahedron_triangle_conflict<Policy>(t.va, t.vc, t.vb, t.vd, vertex(g.v[0], x0),
+                                                 vertex(g.v[1], x1), vertex(g.v[2], x2));
+  }
+
   bool suitable(std::uint32_t fid, std::uint32_t a, std::uint32_t b, std::uint32_t c,
                 std::uint32_t d, const Point3& pd) {
     const Point3 &pa = points_[a], &pb = points_[b], &pc = points_[c];
@@ -528,33 +563,12 @@ class Aft {
     }
     {
       Timer t(o_.profile, stats_.t_intersection);
-      const Vertex va = vertex(a, pa), vb = vertex(b, pb), vc = vertex(c, pc), vd = vertex(d, pd);
-      const Point3 C{(pa.x + pb.x + pc.x + pd.x) / 4, (pa.y + pb.y + pc.y + pd.y) / 4,
-                     (pa.z + pb.z + pc.z + pd.z) / 4};
-      double R2 = 0;
-      for (const Point3* p : {&pa, &pb, &pc, &pd}) R2 = std::max(R2, dist2(C, *p));
-      const double R = std::sqrt(R2);
-      const Point3 lo{std::min({pa.x, pb.x, pc.x, pd.x}), std::min({pa.y, pb.y, pc.y, pd.y}),
-                      std::min({pa.z, pb.z, pc.z, pd.z})};
-      const Point3 hi{std::max({pa.x, pb.x, pc.x, pd.x}), std::max({pa.y, pb.y, pc.y, pd.y}),
-                      std::max({pa.z, pb.z, pc.z, pd.z})};
-      for (const FaceOctree::Item& fg : near_) {
-        const double lim = R + fg.radius;
-        if (dist2(C, fg.centre) > lim * lim) continue;  // the balls are apart
-        // Disjoint bounding boxes (exact comparisons of the coordinates): no contact at all.
-        const Point3 &x0 = points_[fg.v[0]], &x1 = points_[fg.v[1]], &x2 = points_[fg.v[2]];
-        if (std::max({x0.x, x1.x, x2.x}) < lo.x || std::min({x0.x, x1.x, x2.x}) > hi.x ||
-            std::max({x0.y, x1.y, x2.y}) < lo.y || std::min({x0.y, x1.y, x2.y}) > hi.y ||
-            std::max({x0.z, x1.z, x2.z}) < lo.z || std::min({x0.z, x1.z, x2.z}) > hi.z)
-          continue;
-        ++stats_.conflict_tests;
-        const Vertex x = vertex(fg.v[0], points_[fg.v[0]]), y = vertex(fg.v[1], points_[fg.v[1]]),
-                     z = vertex(fg.v[2], points_[fg.v[2]]);
-        if (tetrahedron_triangle_conflict<Policy>(va, vc, vb, vd, x, y, z)) {
+      const Probe tet = probe(a, b, c, d, pd);
+      for (const FaceOctree::Item& g : near_)
+        if (conflicts(tet, g)) {
           ++stats_.rejected_intersection;
           return false;
         }
-      }
     }
     if (!front_dihedrals_ok(fid, a, b, c, d, pd)) {
       ++stats_.rejected_front_dihedral;
@@ -626,18 +640,16 @@ class Aft {
     tets_alive_.push_back(1);
     if (vertex_tets_.size() < points_.size()) vertex_tets_.resize(points_.size());
     for (std::uint32_t v : {a, b, c, d}) vertex_tets_[v].push_back(t);
-    retire(fid);
+    front_.remove(fid);
     for (const auto& s : sides(a, b, c, d)) {
       const std::uint32_t g = front_.find(s[0], s[1], s[2]);
       if (g != FrontState::kNone) {
-        retire(g);  // checked in suitable(): the tet's outward face, so it closes
+        front_.remove(g);  // checked in suitable(): the tet's outward face, so it closes
       } else {
         add_face(s, 0, false);
       }
     }
   }
-
-  void retire(std::uint32_t g) { front_.remove(g); }
 
   VolumeResult result() {
     // The live tets, and the points they or the leftover front use (points of removed tets
@@ -718,9 +730,9 @@ class Aft {
   TetMesh mesh_;
   Stats stats_;
   double min_cos_dihedral_ = 1;
-  double rho_ = 0, closing_rho_ = 0;
-  double threshold_ = 0;
-  double floor_ = 0;  ///< the lowest quality the rounds relax to, and stars accept, now  ///< new_point_weight and vicinity now in force            ///< the quality this round demands
+  double rho_ = 0;
+  double threshold_ = 0;  ///< the quality this round demands
+  double floor_ = 0;      ///< the lowest quality the rounds relax to, and stars accept, now
   bool closing_ = false;            ///< the closing stage: more new-point candidates
   std::unordered_map<FaceKey, int, FaceKeyHash> input_label_;  ///< input faces by vertex set
   std::vector<std::pair<std::array<std::uint32_t, 3>, int>> input_boundary_;  ///< in input order

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdint>
 #include <queue>
-#include <unordered_map>
 #include <vector>
 
 #include "tetfront/kernel/types.hpp"
@@ -28,7 +27,6 @@ struct FaceRec {
   double h = 0;  ///< the size field at the face (set by the method)
   std::uint32_t generation = 0;  ///< bumped when the slot is reused (stale heap entries)
 };
-
 
 /// (a, b, c) is a cyclic rotation of f, i.e. the same oriented face.
 inline bool same_orientation(const std::array<std::uint32_t, 3>& f, std::uint32_t a,
