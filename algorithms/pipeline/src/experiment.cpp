@@ -111,6 +111,20 @@ VolumeStage load_mesher(const std::filesystem::path& file, const std::string& st
 
 
 namespace {
+/// An array of strings; `where` and `key` name it in the error.
+std::vector<std::string> string_array(const toml::node& v, const std::string& where,
+                                      const std::string& key) {
+  const std::string msg = where + ": '" + key + "' must be an array of strings";
+  const auto* a = v.as_array();
+  if (!a) throw ConfigError(msg);
+  std::vector<std::string> out;
+  for (const auto& x : *a) {
+    if (!x.is_string()) throw ConfigError(msg);
+    out.push_back(x.as_string()->get());
+  }
+  return out;
+}
+
 /// A [reference] table: title, note, columns (strings), rows (arrays of numbers or strings, one
 /// entry per column).
 Experiment::Reference read_reference(const std::filesystem::path& file, const toml::node& v) {
@@ -125,12 +139,7 @@ Experiment::Reference read_reference(const std::filesystem::path& file, const to
       if (!x.is_string()) throw ConfigError(here + ": '" + key + "' must be a string");
       (key == "title" ? r.title : r.note) = x.as_string()->get();
     } else if (key == "columns") {
-      const auto* a = x.as_array();
-      if (!a) throw ConfigError(here + ": 'columns' must be an array of strings");
-      for (const auto& c : *a) {
-        if (!c.is_string()) throw ConfigError(here + ": 'columns' must be an array of strings");
-        r.columns.push_back(c.as_string()->get());
-      }
+      r.columns = string_array(x, here, key);
     } else if (key == "rows") {
       const auto* a = x.as_array();
       if (!a) throw ConfigError(here + ": 'rows' must be an array of arrays");
@@ -190,12 +199,7 @@ Experiment load_experiment(const std::filesystem::path& file) {
         throw ConfigError(where + ": 'repeats' must be an integer in 1..1000");
       e.repeats = static_cast<int>(n->get());
     } else if (key == "stat_columns") {
-      const auto* a = v.as_array();
-      if (!a) throw ConfigError(where + ": 'stat_columns' must be an array of strings");
-      for (const auto& x : *a) {
-        if (!x.is_string()) throw ConfigError(where + ": 'stat_columns' must be an array of strings");
-        e.stat_columns.push_back(x.as_string()->get());
-      }
+      e.stat_columns = string_array(v, where, key);
     } else if (key == "reference") {
       e.reference = read_reference(file, v);
     } else if (key != "source" && key != "mesher") {
