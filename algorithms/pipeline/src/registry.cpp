@@ -18,6 +18,11 @@ int int_in(const Params& p, const std::string& key, std::int64_t fallback, int l
   return static_cast<int>(v);
 }
 
+/// A path from a config: a relative one is taken from the config file's folder.
+std::filesystem::path in_base_dir(const Params& p, const std::filesystem::path& path) {
+  return path.is_relative() && !p.base_dir().empty() ? p.base_dir() / path : path;
+}
+
 double non_negative(const Params& p, const std::string& key, double fallback) {
   const double v = p.get_double(key, fallback);
   if (!(v >= 0)) throw ConfigError(p.where(key) + ": '" + key + "' must be >= 0");
@@ -45,8 +50,7 @@ const std::map<std::string, Strategy<SourceStage>>& source_strategies() {
       {"file",
        {"a surface file: OFF, STL, OBJ, PLY, Medit, Gmsh, Ani3D (path)",
         [](const Params& p) -> SourceStage {
-          std::filesystem::path path = p.require_string("path");
-          if (path.is_relative() && !p.base_dir().empty()) path = p.base_dir() / path;
+          const std::filesystem::path path = in_base_dir(p, p.require_string("path"));
           p.reject_unknown("file");
           return [path] { return read_surface(path); };
         }}},
@@ -80,9 +84,9 @@ const std::map<std::string, Strategy<VolumeStage>>& volume_strategies() {
                              p.get_double("centre_z", 0)};
             if (!(o.size.h0 > 0)) throw ConfigError(p.where("h") + ": size = \"function\" needs h > 0");
           } else if (size == "background") {
-            std::filesystem::path file = p.get_string("background", "");
-            if (!file.empty() && file.is_relative() && !p.base_dir().empty()) file = p.base_dir() / file;
-            if (file.empty()) throw ConfigError(p.where("size") + ": size = \"background\" needs 'background', a tet mesh file");
+            const std::string given = p.get_string("background", "");
+            const std::filesystem::path file = in_base_dir(p, given);
+            if (given.empty()) throw ConfigError(p.where("size") + ": size = \"background\" needs 'background', a tet mesh file");
             try {
               o.size.background = std::make_shared<const BackgroundSize>(read_volume(file));
             } catch (const std::exception& e) {

@@ -5,13 +5,16 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <iomanip>
 #include <memory>
 #include <set>
 #include <sstream>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "tetfront/mesh/atomic_file.hpp"
 #include "tetfront/pipeline/build_info.hpp"
@@ -60,6 +63,15 @@ std::string fmt(double x, int digits = 4) {
   std::ostringstream os;
   os << std::setprecision(digits) << x;
   return os.str();
+}
+
+/// Runs scripts/SCRIPT with the quoted arguments under Debian's python3; throws naming `what`.
+void run_plot(const std::string& script, const std::vector<std::string>& args, const char* what) {
+  std::string cmd = std::string("/usr/bin/python3 '") + TETFRONT_SOURCE_DIR + "/scripts/" + script + "'";
+  for (const std::string& a : args) cmd += " '" + a + "'";
+  if (std::system(cmd.c_str()) != 0)
+    throw std::runtime_error(std::string("the ") + what + " plot failed: " + cmd +
+                             " (needs Debian's python3-matplotlib; run scripts/install-deps)");
 }
 
 const char* kHistogramHeads[8] = {"q>1e-1", "q>1e-2", "q>1e-3", "q>1e-4",
@@ -185,12 +197,8 @@ std::vector<std::filesystem::path> write_results(const Experiment& e,
     }
   });
   written.push_back(dir / "quality.csv");
-  const std::string plot = std::string("/usr/bin/python3 '") + TETFRONT_SOURCE_DIR +
-                           "/scripts/plot-quality' '" + (dir / "quality.csv").string() + "' '" +
-                           (dir / "quality.png").string() + "' '" + e.name + "'";
-  if (std::system(plot.c_str()) != 0)
-    throw std::runtime_error("the quality plot failed: " + plot +
-                             " (needs Debian's python3-matplotlib; run scripts/install-deps)");
+  run_plot("plot-quality", {(dir / "quality.csv").string(), (dir / "quality.png").string(), e.name},
+           "quality");
   written.push_back(dir / "quality.png");
 
   if (!e.reference.columns.empty()) {
@@ -209,11 +217,7 @@ std::vector<std::filesystem::path> write_results(const Experiment& e,
   std::set<std::size_t> sizes;
   for (const RunRecord& r : records) sizes.insert(r.n_faces);
   if (sizes.size() > 1) {
-    const std::string cmd = std::string("/usr/bin/python3 '") + TETFRONT_SOURCE_DIR +
-                            "/scripts/plot-scaling' '" + dir.string() + "' '" + e.name + "'";
-    if (std::system(cmd.c_str()) != 0)
-      throw std::runtime_error("the scaling plot failed: " + cmd +
-                               " (needs Debian's python3-matplotlib; run scripts/install-deps)");
+    run_plot("plot-scaling", {dir.string(), e.name}, "scaling");
     written.push_back(dir / "scaling.png");
   }
   return written;
