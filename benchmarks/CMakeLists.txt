@@ -13,3 +13,8 @@ target_link_libraries(aft_bench PRIVATE tetfront_volume tetfront_mesh tetfront_s
 target_compile_definitions(aft_bench PRIVATE
                            TETFRONT_CUBE_FRONTS_DIR="${PROJECT_SOURCE_DIR}/../shared/data/cube-fronts")
 target_compile_options(aft_bench PRIVATE -Wall -Wextra)
+
+# delaunay_bench: Delaunay3 against CGAL's Delaunay_triangulation_3 on random points.
+add_executable(delaunay_bench delaunay_bench.cpp)
+target_link_libraries(delaunay_bench PRIVATE tetfront_volume benchmark::benchmark)
+target_compile_options(delaunay_bench PRIVATE -Wall -Wextra)

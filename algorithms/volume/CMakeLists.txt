@@ -10,3 +10,6 @@ target_compile_options(tetfront_volume PRIVATE -Wall -Wextra)
 # The advancing front technique.
 target_sources(tetfront_volume PRIVATE aft/aft.cpp aft/background_size.cpp)
 target_link_libraries(tetfront_volume PUBLIC tetfront_spatial)
+
+# The Delaunay tetrahedralization (Bowyer-Watson on the exact kernel) and CGAL's, the reference.
+target_sources(tetfront_volume PRIVATE delaunay/delaunay.cpp delaunay/delaunay_cgal.cpp)
