@@ -11,5 +11,7 @@ target_compile_options(tetfront_volume PRIVATE -Wall -Wextra)
 target_sources(tetfront_volume PRIVATE aft/aft.cpp aft/background_size.cpp)
 target_link_libraries(tetfront_volume PUBLIC tetfront_spatial)
 
-# The Delaunay tetrahedralization (Bowyer-Watson on the exact kernel) and CGAL's, the reference.
-target_sources(tetfront_volume PRIVATE delaunay/delaunay.cpp delaunay/delaunay_cgal.cpp)
+# The Delaunay tetrahedralization (Bowyer-Watson on the exact kernel) and CGAL's, the reference;
+# the Delaunay method (geometry and boundary conformity recovery) and the AFT + Delaunay pipeline.
+target_sources(tetfront_volume PRIVATE delaunay/delaunay.cpp delaunay/delaunay_cgal.cpp
+                                       delaunay/delaunay_mesh.cpp)

@@ -1,9 +1,13 @@
-// Tet meshes with known answers for tests: the Kuhn triangulation of the unit cube grid.
+// Meshes with known answers for tests: the Kuhn triangulation of the unit cube grid, and the
+// Schönhardt polyhedron (no triangulation without Steiner points).
 #pragma once
 
 #include <array>
+#include <cmath>
 
+#include "tetfront/kernel/predicates.hpp"
 #include "tetfront/mesh/tet_mesh.hpp"
+#include "tetfront/mesh/triangle_soup.hpp"
 
 namespace tetfront::test {
 
@@ -36,6 +40,41 @@ inline TetMesh kuhn_cube(int n) {
           m.region.push_back(1);
         }
   return m;
+}
+
+/// The Schönhardt polyhedron: a triangular prism with its top turned by 30 degrees and each side
+/// split along the diagonal that makes it reflex. No tet on its own six vertices lies inside it.
+inline TriangleSoup schoenhardt() {
+  for (int diagonal = 0; diagonal < 2; ++diagonal) {
+    TriangleSoup s;
+    for (int i = 0; i < 3; ++i) {
+      const double a = 2 * 3.14159265358979 * i / 3;
+      s.points.push_back({std::cos(a), std::sin(a), 0});
+    }
+    for (int i = 0; i < 3; ++i) {
+      const double a = 2 * 3.14159265358979 * i / 3 + 3.14159265358979 / 6;
+      s.points.push_back({std::cos(a), std::sin(a), 1});
+    }
+    auto tri = [&](int a, int b, int c) {
+      s.triangles.push_back({{VertexId(a), VertexId(b), VertexId(c)}, 1});
+    };
+    tri(0, 2, 1);  // bottom, outward -z
+    tri(3, 4, 5);  // top, outward +z
+    for (int i = 0; i < 3; ++i) {
+      const int b0 = i, b1 = (i + 1) % 3, t0 = 3 + i, t1 = 3 + (i + 1) % 3;
+      if (diagonal == 0) tri(b0, b1, t1), tri(b0, t1, t0);
+      else tri(b0, b1, t0), tri(b1, t1, t0);
+    }
+    // Keep the split that is not convex: some vertex on the outer side of some face.
+    bool convex = true;
+    for (const Triangle& t : s.triangles)
+      for (std::size_t v = 0; v < s.points.size(); ++v)
+        if (orient3d(s.points[t.v[0].index()], s.points[t.v[1].index()],
+                     s.points[t.v[2].index()], s.points[v]) == Sign::Positive)
+          convex = false;
+    if (!convex) return s;
+  }
+  return {};
 }
 
 }  // namespace tetfront::test

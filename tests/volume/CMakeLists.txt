@@ -4,6 +4,7 @@ add_executable(volume_tests test_aft.cpp
   test_face_table.cpp
   test_cgal_mesh3.cpp
   test_delaunay.cpp
+  test_delaunay_mesh.cpp
 )
 target_include_directories(volume_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..
                            ${PROJECT_SOURCE_DIR}/algorithms/volume/aft)

@@ -6,6 +6,7 @@
 #include "tetfront/surface/builtin.hpp"
 #include "tetfront/volume/aft.hpp"
 #include "tetfront/volume/cgal_mesh3.hpp"
+#include "tetfront/volume/delaunay_mesh.hpp"
 
 namespace tetfront {
 namespace {
@@ -27,6 +28,76 @@ double non_negative(const Params& p, const std::string& key, double fallback) {
   const double v = p.get_double(key, fallback);
   if (!(v >= 0)) throw ConfigError(p.where(key) + ": '" + key + "' must be >= 0");
   return v;
+}
+
+/// The AFT's options from a [mesher] table (the keys of "aft" and "aft+delaunay").
+AftOptions aft_options(const Params& p) {
+  AftOptions o;
+  const std::string pred = p.get_string("predicates", "exact");
+  try {
+    o.predicates = policy_from_name(pred);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(p.where("predicates") + ": " + e.what());
+  }
+  const std::string size = p.get_string("size", "coarsening");
+  if (size == "coarsening") {
+    o.size.kind = SizeField::Kind::Coarsening;
+    o.size.k = p.get_double("coarsening", 1.0);
+    if (!(o.size.k >= 1))
+      throw ConfigError(p.where("coarsening") + ": 'coarsening' must be >= 1");
+  } else if (size == "function") {
+    o.size.h0 = p.get_double("h", 0);
+    o.size.gradient = p.get_double("gradient", 0);
+    o.size.kind = o.size.gradient == 0 ? SizeField::Kind::Constant : SizeField::Kind::Graded;
+    o.size.centre = {p.get_double("centre_x", 0), p.get_double("centre_y", 0),
+                     p.get_double("centre_z", 0)};
+    if (!(o.size.h0 > 0)) throw ConfigError(p.where("h") + ": size = \"function\" needs h > 0");
+  } else if (size == "background") {
+    const std::string given = p.get_string("background", "");
+    const std::filesystem::path file = in_base_dir(p, given);
+    if (given.empty()) throw ConfigError(p.where("size") + ": size = \"background\" needs 'background', a tet mesh file");
+    try {
+      o.size.background = std::make_shared<const BackgroundSize>(read_volume(file));
+    } catch (const std::exception& e) {
+      throw ConfigError(p.where("background") + ": " + e.what());
+    }
+    o.size.kind = SizeField::Kind::Background;
+  } else {
+    throw ConfigError(p.where("size") + ": 'size' must be \"coarsening\", \"function\" or \"background\"");
+  }
+  const std::string order =
+      p.get_string("order", o.order == CandidateOrder::Quality ? "quality" : "distance");
+  if (order == "distance") o.order = CandidateOrder::Distance;
+  else if (order == "quality") o.order = CandidateOrder::Quality;
+  else throw ConfigError(p.where("order") + ": 'order' must be \"distance\" or \"quality\"");
+  o.min_quality = non_negative(p, "min_quality", o.min_quality);
+  o.first_round_quality = non_negative(p, "first_round_quality", o.first_round_quality);
+  o.relax = non_negative(p, "relax", o.relax);
+  if (!(o.relax > 0 && o.relax < 1))
+    throw ConfigError(p.where("relax") + ": 'relax' must be in (0, 1)");
+  o.vicinity = non_negative(p, "vicinity", o.vicinity);
+  o.search_radius = non_negative(p, "search_radius", o.search_radius);
+  o.new_point_weight = non_negative(p, "new_point_weight", o.new_point_weight);
+  o.min_front_dihedral_deg = non_negative(p, "min_front_dihedral", o.min_front_dihedral_deg);
+  o.max_rounds = int_in(p, "max_rounds", o.max_rounds, 1, 100000);
+  o.repairs = int_in(p, "repairs", o.repairs, 0, 100000);
+  o.closing = p.get_bool("closing", o.closing);
+  o.heap_area_class = non_negative(p, "heap_area_class", o.heap_area_class);
+  o.fallback_keep = non_negative(p, "fallback_keep", o.fallback_keep);
+  o.strict_repairs = int_in(p, "strict_repairs", o.strict_repairs, 0, 100000);
+  o.size_smoothing = non_negative(p, "size_smoothing", o.size_smoothing);
+  o.max_repair_layers = int_in(p, "max_repair_layers", o.max_repair_layers, 0, 100);
+  o.star_faces = int_in(p, "star_faces", o.star_faces, 0, 1000000);
+  o.profile = p.get_bool("profile", false);
+  return o;
+}
+
+DelaunayMeshOptions delaunay_options(const Params& p) {
+  DelaunayMeshOptions o;
+  o.max_steiner = static_cast<std::size_t>(int_in(p, "max_steiner", 0, 0, 1 << 30));
+  o.max_rounds = int_in(p, "max_rounds_recovery", o.max_rounds, 1, 1000000);
+  o.max_layers = int_in(p, "max_layers", o.max_layers, 0, 1000);
+  return o;
 }
 
 }  // namespace
@@ -63,65 +134,24 @@ const std::map<std::string, Strategy<VolumeStage>>& volume_strategies() {
       {"aft",
        {"the advancing front technique (Algorithm 3); may leave a front",
         [](const Params& p) -> VolumeStage {
-          AftOptions o;
-          const std::string pred = p.get_string("predicates", "exact");
-          try {
-            o.predicates = policy_from_name(pred);
-          } catch (const std::invalid_argument& e) {
-            throw ConfigError(p.where("predicates") + ": " + e.what());
-          }
-          const std::string size = p.get_string("size", "coarsening");
-          if (size == "coarsening") {
-            o.size.kind = SizeField::Kind::Coarsening;
-            o.size.k = p.get_double("coarsening", 1.0);
-            if (!(o.size.k >= 1))
-              throw ConfigError(p.where("coarsening") + ": 'coarsening' must be >= 1");
-          } else if (size == "function") {
-            o.size.h0 = p.get_double("h", 0);
-            o.size.gradient = p.get_double("gradient", 0);
-            o.size.kind = o.size.gradient == 0 ? SizeField::Kind::Constant : SizeField::Kind::Graded;
-            o.size.centre = {p.get_double("centre_x", 0), p.get_double("centre_y", 0),
-                             p.get_double("centre_z", 0)};
-            if (!(o.size.h0 > 0)) throw ConfigError(p.where("h") + ": size = \"function\" needs h > 0");
-          } else if (size == "background") {
-            const std::string given = p.get_string("background", "");
-            const std::filesystem::path file = in_base_dir(p, given);
-            if (given.empty()) throw ConfigError(p.where("size") + ": size = \"background\" needs 'background', a tet mesh file");
-            try {
-              o.size.background = std::make_shared<const BackgroundSize>(read_volume(file));
-            } catch (const std::exception& e) {
-              throw ConfigError(p.where("background") + ": " + e.what());
-            }
-            o.size.kind = SizeField::Kind::Background;
-          } else {
-            throw ConfigError(p.where("size") + ": 'size' must be \"coarsening\", \"function\" or \"background\"");
-          }
-          const std::string order =
-              p.get_string("order", o.order == CandidateOrder::Quality ? "quality" : "distance");
-          if (order == "distance") o.order = CandidateOrder::Distance;
-          else if (order == "quality") o.order = CandidateOrder::Quality;
-          else throw ConfigError(p.where("order") + ": 'order' must be \"distance\" or \"quality\"");
-          o.min_quality = non_negative(p, "min_quality", o.min_quality);
-          o.first_round_quality = non_negative(p, "first_round_quality", o.first_round_quality);
-          o.relax = non_negative(p, "relax", o.relax);
-          if (!(o.relax > 0 && o.relax < 1))
-            throw ConfigError(p.where("relax") + ": 'relax' must be in (0, 1)");
-          o.vicinity = non_negative(p, "vicinity", o.vicinity);
-          o.search_radius = non_negative(p, "search_radius", o.search_radius);
-          o.new_point_weight = non_negative(p, "new_point_weight", o.new_point_weight);
-          o.min_front_dihedral_deg = non_negative(p, "min_front_dihedral", o.min_front_dihedral_deg);
-          o.max_rounds = int_in(p, "max_rounds", o.max_rounds, 1, 100000);
-          o.repairs = int_in(p, "repairs", o.repairs, 0, 100000);
-          o.closing = p.get_bool("closing", o.closing);
-          o.heap_area_class = non_negative(p, "heap_area_class", o.heap_area_class);
-          o.fallback_keep = non_negative(p, "fallback_keep", o.fallback_keep);
-          o.strict_repairs = int_in(p, "strict_repairs", o.strict_repairs, 0, 100000);
-          o.size_smoothing = non_negative(p, "size_smoothing", o.size_smoothing);
-          o.max_repair_layers = int_in(p, "max_repair_layers", o.max_repair_layers, 0, 100);
-          o.star_faces = int_in(p, "star_faces", o.star_faces, 0, 1000000);
-          o.profile = p.get_bool("profile", false);
+          const AftOptions o = aft_options(p);
           p.reject_unknown("aft");
           return [o](const TriangleSoup& s) { return mesh_aft(s, o); };
+        }}},
+      {"aft+delaunay",
+       {"the paper's pipeline: AFT, then the Delaunay method on what it left (keeps the surface)",
+        [](const Params& p) -> VolumeStage {
+          const AftOptions a = aft_options(p);
+          const DelaunayMeshOptions d = delaunay_options(p);
+          p.reject_unknown("aft+delaunay");
+          return [a, d](const TriangleSoup& s) { return mesh_aft_delaunay(s, a, d); };
+        }}},
+      {"delaunay",
+       {"the Delaunay method alone (Section 3: geometry and boundary conformity recovery)",
+        [](const Params& p) -> VolumeStage {
+          const DelaunayMeshOptions d = delaunay_options(p);
+          p.reject_unknown("delaunay");
+          return [d](const TriangleSoup& s) { return mesh_delaunay(s, d); };
         }}},
       {"cgal-mesh3",
        {"CGAL Mesh_3 on the polyhedral domain (remeshes the surface)",

@@ -1,0 +1,56 @@
+// The Delaunay method of the paper's Section 3, and the paper's pipeline: AFT, then the Delaunay
+// method on what the AFT left.
+//
+// mesh_delaunay(surface) meshes the volume a closed, outward triangle surface bounds (several
+// components, nested ones bounding cavities, components touching at vertices or edges) and keeps
+// that surface exactly:
+//   1. the Delaunay triangulation of the surface's vertices (Delaunay3, exact);
+//   2. geometry recovery (Algorithm 4): every surface edge missing from the triangulation is
+//      split by a Steiner point on it (at the midpoint, or at a power of two from an input vertex
+//      so that splits near small angles stop), then every surface triangle not covered by
+//      triangulation faces gets a Steiner point where a crossing triangulation edge meets it (the
+//      exact intersection, rounded once); Delaunay insertion each time, repeated until every
+//      surface edge and triangle is a union of triangulation edges and faces. The cells are
+//      classified by the surface's orientation (exact orient3d against the input triangle) and
+//      those outside are dropped;
+//   3. boundary conformity recovery (Algorithm 5): each Steiner point on a surface edge, then
+//      each on a surface triangle, is taken off the surface: the fan of boundary faces around it
+//      on each input triangle is re-triangulated without it (ear clipping, exact orient2d in the
+//      triangle's projection plane), new tets join those triangles to the point, and the point
+//      moves into the domain to the position that maximises the worst quality of its tets (a
+//      pattern search, every tet then checked positive with exact orient3d). Where the point's
+//      tets fall into separate wedges (the domain touches itself along the edge), each wedge
+//      gets its own copy of the point. Where no valid position is found the point stays where it
+//      is, the mesh stays valid, and the result says surface_kept = false.
+// The mesh is never returned invalid: the caller certifies it (certificate.hpp).
+#pragma once
+
+#include <cstddef>
+
+#include "tetfront/volume/aft.hpp"
+#include "tetfront/volume/result.hpp"
+
+namespace tetfront {
+
+struct DelaunayMeshOptions {
+  std::size_t max_steiner = 0;  ///< cap on recovery's Steiner points (0: 20 N_V + 1000)
+  int max_rounds = 500;         ///< cap on recovery rounds
+  /// aft+delaunay: where the cavity the AFT left cannot be meshed with its surface kept, the
+  /// cavity grown by one layer of the AFT's tets after another is tried, up to this many (or
+  /// until it is the whole domain).
+  int max_layers = 16;
+};
+
+/// The Delaunay method on the whole input. Throws std::invalid_argument on a surface it cannot
+/// use (fewer than four affinely independent points, repeated points) and std::runtime_error when
+/// recovery exceeds its caps.
+VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOptions& options = {});
+
+/// The paper's pipeline: mesh_aft, then mesh_delaunay on the leftover front (all its cavities at
+/// once), the two meshes merged. A cavity mesh is accepted only when it keeps the cavity's
+/// surface and passes the certificate; otherwise the cavity grown by a layer of the AFT's tets is
+/// tried (up to max_layers), then std::runtime_error. Statistics: the AFT's, plus delaunay_*.
+VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& aft,
+                               const DelaunayMeshOptions& delaunay = {});
+
+}  // namespace tetfront

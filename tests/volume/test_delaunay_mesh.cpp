@@ -1,0 +1,128 @@
+// The Delaunay method (geometry and boundary conformity recovery) and the AFT + Delaunay pipeline:
+// every result passes the full certificate against the input (positive tets, faces shared
+// properly, the boundary the input triangles bit for bit, the volume), with the surface kept:
+// boxes (their square diagonals are never Delaunay edges, so Steiner points go on the edges and
+// must come off them again), spheres, a dented box (non-convex), a box with a box-shaped cavity
+// (nested surfaces), the Schönhardt polyhedron (no triangulation without Steiner points), and the
+// cavities the paper's plain AFT leaves (thin, non-manifold, touching themselves).
+
+#include <gtest/gtest.h>
+
+#include "support/meshes.hpp"
+#include "tetfront/mesh/certificate.hpp"
+#include "tetfront/surface/builtin.hpp"
+#include "tetfront/volume/delaunay_mesh.hpp"
+
+namespace tetfront {
+namespace {
+
+void expect_certified(const TriangleSoup& s, const VolumeResult& r, const char* what) {
+  const Certificate c = certify(r.mesh, s);
+  EXPECT_TRUE(c.valid) << what << ": " << (c.problems.empty() ? "" : c.problems.front());
+  EXPECT_TRUE(r.surface_kept) << what;
+  EXPECT_TRUE(r.leftover.triangles.empty()) << what;
+}
+
+/// make_box(n) with the top face's inner vertices pushed down: a non-convex box.
+TriangleSoup dented_box(int n, double depth) {
+  TriangleSoup s = make_box(n);
+  for (Point3& p : s.points)
+    if (p.z == 1 && p.x > 0 && p.x < 1 && p.y > 0 && p.y < 1)
+      p.z = 1 - depth * std::sin(3.14159265358979 * p.x) * std::sin(3.14159265358979 * p.y);
+  return s;
+}
+
+/// A box of side 3 around the unit cube, the cube bounding a cavity (inward oriented).
+TriangleSoup box_with_cavity() {
+  TriangleSoup outer = make_box(3), inner = make_box(2);
+  for (Point3& p : outer.points) p = {3 * p.x - 1, 3 * p.y - 1, 3 * p.z - 1};
+  const auto offset = static_cast<std::uint32_t>(outer.points.size());
+  outer.points.insert(outer.points.end(), inner.points.begin(), inner.points.end());
+  for (Triangle t : inner.triangles) {
+    std::swap(t.v[1], t.v[2]);
+    for (VertexId& v : t.v) v = VertexId(v.value + offset);
+    t.label = 7;
+    outer.triangles.push_back(t);
+  }
+  return outer;
+}
+
+TEST(DelaunayMesh, BoxesNeedSteinerPointsOnTheirEdgesAndLoseThemAgain) {
+  for (int n : {1, 2, 5}) {
+    const TriangleSoup s = make_box(n);
+    const VolumeResult r = mesh_delaunay(s);
+    expect_certified(s, r, "box");
+    EXPECT_GT(r.stats.at("steiner_on_edges"), 0) << n;
+    EXPECT_EQ(r.stats.at("steiner_left_on_surface"), 0) << n;
+    EXPECT_GT(r.mesh.points.size(), s.points.size()) << n;  // they stay, inside
+  }
+}
+
+TEST(DelaunayMesh, SpheresDentedBoxAndCavity) {
+  for (int level : {1, 3}) {
+    const TriangleSoup s = make_icosphere(level);
+    expect_certified(s, mesh_delaunay(s), "sphere");
+  }
+  const TriangleSoup dent = dented_box(6, 0.4);
+  expect_certified(dent, mesh_delaunay(dent), "dented box");
+  const TriangleSoup hole = box_with_cavity();
+  const VolumeResult r = mesh_delaunay(hole);
+  expect_certified(hole, r, "box with a cavity");
+  // The cavity's labels stay on its faces.
+  std::size_t inner = 0;
+  for (const Triangle& t : r.mesh.boundary) inner += t.label == 7;
+  EXPECT_EQ(inner, 48u);
+}
+
+TEST(DelaunayMesh, SchoenhardtPolyhedron) {
+  const TriangleSoup s = test::schoenhardt();
+  ASSERT_EQ(s.triangles.size(), 8u);
+  const VolumeResult r = mesh_delaunay(s);
+  expect_certified(s, r, "Schoenhardt");
+  EXPECT_GT(r.mesh.points.size(), s.points.size());
+}
+
+TEST(DelaunayMesh, Deterministic) {
+  const TriangleSoup s = dented_box(5, 0.3);
+  const VolumeResult a = mesh_delaunay(s), b = mesh_delaunay(s);
+  EXPECT_EQ(a.mesh.points, b.mesh.points);
+  EXPECT_EQ(a.mesh.tets, b.mesh.tets);
+}
+
+TEST(DelaunayMesh, RefusesRepeatedVertices) {
+  TriangleSoup s = make_box(1);
+  s.points.push_back(s.points[0]);
+  s.triangles[0].v[0] = VertexId(static_cast<std::uint32_t>(s.points.size() - 1));
+  EXPECT_THROW(mesh_delaunay(s), std::invalid_argument);
+  EXPECT_THROW(mesh_delaunay(TriangleSoup{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}},
+                                          {{{VertexId(0), VertexId(1), VertexId(2)}, 0}}}),
+               std::invalid_argument);
+}
+
+TEST(AftDelaunay, MeshesWhatThePlainAftLeaves) {
+  AftOptions plain;  // the paper's method alone: it leaves cavities
+  plain.repairs = 0;
+  plain.star_faces = 0;
+  plain.size.k = 1.2;
+  for (const TriangleSoup& s : {make_box(13), make_icosphere(4), dented_box(10, 0.4)}) {
+    const VolumeResult aft = mesh_aft(s, plain);
+    ASSERT_GT(aft.leftover.triangles.size(), 0u) << "the test needs a leftover";
+    const VolumeResult r = mesh_aft_delaunay(s, plain);
+    expect_certified(s, r, "aft+delaunay");
+    EXPECT_GT(r.stats.at("delaunay_tets"), 0);
+    // The AFT's tets that were not taken back are in the result unchanged.
+    EXPECT_GE(r.mesh.tets.size(), r.stats.at("delaunay_tets"));
+  }
+}
+
+TEST(AftDelaunay, NothingLeftNothingAdded) {
+  const TriangleSoup s = make_icosphere(3);
+  const VolumeResult aft = mesh_aft(s, AftOptions{});
+  ASSERT_EQ(aft.leftover.triangles.size(), 0u);
+  const VolumeResult r = mesh_aft_delaunay(s, AftOptions{});
+  EXPECT_EQ(r.mesh.tets, aft.mesh.tets);
+  EXPECT_EQ(r.stats.at("delaunay_tets"), 0);
+}
+
+}  // namespace
+}  // namespace tetfront
