@@ -20,14 +20,16 @@ int mesh(const Args& args) {
       "Meshes the volume bounded by the surface IN and writes the tet mesh to OUT (.mesh, .vtu,\n"
       "or .msh, by extension). The surface must pass `tetfront info`; the result must pass the\n"
       "certificate, or nothing is written.\n\noptions");
-  std::string out, mesher = "cgal-mesh3", config, leftover, stats;
+  std::string out, mesher = "aft+delaunay", config, leftover, stats;
   double coarsening = 0;
   opts.add_options()("help,h", "show this help")("output,o", po::value(&out)->required(),
                                                   "output mesh file")(
       "mesher,m", po::value(&mesher)->default_value(mesher),
-      "volume mesher strategy: cgal-mesh3 (remeshes the surface) or aft (keeps it; may leave a front)")(
+      "volume mesher strategy: aft+delaunay (the AFT, then the Delaunay method on what it left;\n"
+      "keeps the surface), aft (alone; may leave a front), delaunay (alone), cgal-mesh3\n"
+      "(remeshes the surface)")(
       "config,c", po::value(&config), "TOML file with a [mesher] table of options")(
-      "coarsening,k", po::value(&coarsening), "aft: the coarsening factor k >= 1")(
+      "coarsening,k", po::value(&coarsening), "aft, aft+delaunay: the coarsening factor k >= 1")(
       "leftover", po::value(&leftover),
       "aft: write the front it could not mesh (OFF; empty when closed) and accept a partial mesh")(
       "stats", po::value(&stats), "write the mesher's statistics as JSON")(
@@ -80,7 +82,7 @@ int mesh(const Args& args) {
     });
   if (!quiet) {
     std::printf("%s: %zu tets in %.3g s%s, %zu front faces left\n", out.c_str(),
-                result.mesh.tets.size(), secs, result.surface_kept ? "" : " (surface remeshed)",
+                result.mesh.tets.size(), secs, result.surface_kept ? "" : " (surface not kept)",
                 result.leftover.triangles.size());
     print_quality(quality_report(result.mesh));
   }

@@ -29,8 +29,16 @@ expect 0 "info on a closed cube" -- "$tetfront" info "$data/good/cube.off"
 has out.txt "valid"
 expect 0 "mesh a cube with aft" -- "$tetfront" mesh "$data/good/cube.off" -o "$work/cube.mesh" --mesher aft --leftover "$work/left.off" --stats "$work/stats.json"
 expect 0 "check the aft mesh against its surface" -- "$tetfront" check "$work/cube.mesh" --surface "$data/good/cube.off"
-expect 0 "mesh a cube with cgal-mesh3 into VTU" -- "$tetfront" mesh "$data/good/cube.off" -o "$work/cube.vtu"
-has out.txt "tets"
+expect 0 "mesh a cube with cgal-mesh3 into VTU" -- "$tetfront" mesh "$data/good/cube.off" -o "$work/cube.vtu" --mesher cgal-mesh3
+has out.txt "surface not kept"
+expect 0 "mesh a cube with the default (aft+delaunay)" -- "$tetfront" mesh "$data/good/cube.off" -o "$work/cube_default.mesh" --stats "$work/stats_default.json"
+has out.txt "0 front faces left"
+has stats_default.json '"mesher": "aft+delaunay"'
+expect 0 "check the default mesh against its surface" -- "$tetfront" check "$work/cube_default.mesh" --surface "$data/good/cube.off"
+expect 0 "mesh a cube with the Delaunay method alone" -- "$tetfront" mesh "$data/good/cube.off" -o "$work/cube_dt.mesh" --mesher delaunay
+expect 0 "check the Delaunay mesh against its surface" -- "$tetfront" check "$work/cube_dt.mesh" --surface "$data/good/cube.off"
+expect 1 "delaunay takes no coarsening" -- "$tetfront" mesh "$data/good/cube.off" -o "$work/cube_dk.mesh" --mesher delaunay -k 1.2
+no_file "$work/cube_dk.mesh" "delaunay with a coarsening factor"
 
 # Built-in surfaces to files: valid, and the AFT closes them with a certified mesh.
 expect 0 "surface box" -- "$tetfront" surface box --n 6 -o "$work/box6.off"
