@@ -538,6 +538,12 @@ class Conformity {
 
   std::size_t copies() const { return copy_of_.size(); }
 
+  /// Why points could not be taken off the surface (counted over all attempts).
+  struct Failures {
+    std::size_t fan = 0, polygon = 0, position = 0, fit = 0;
+  };
+  const Failures& failures() const { return fails_; }
+
  private:
   /// A copy made for a second wedge stands for its original in the recovery's bookkeeping.
   u32 base(u32 v) const {
@@ -607,12 +613,12 @@ class Conformity {
       std::map<u32, std::vector<std::array<u32, 3>>> by_face;
       for (const auto& f : wedges[w].fan) {
         const u32 g = r_.face_of(base(f[0]), base(f[1]), base(f[2]));
-        if (g == kNone) return false;
+        if (g == kNone) return fail(fails_.fan);
         by_face[g].push_back(f);
       }
       for (const auto& [g, fan] : by_face)
-        if (!retriangulate(g, fan, wedges[w].new_faces)) return false;
-      if (!position(v, wedges[w], place[w])) return false;
+        if (!retriangulate(g, fan, wedges[w].new_faces)) return fail(fails_.polygon);
+      if (!position(v, wedges[w], place[w])) return fail(fails_.position);
     }
     // The new tets must fit the mesh: their faces on the polygons are new, their faces on v
     // close up with the old fan faces and with each other.
@@ -620,7 +626,7 @@ class Conformity {
       std::unordered_map<FaceKey, int, FaceKeyHash> added;
       for (const auto& f : w.new_faces) {
         if (face_count_.count(face_key(f))) {
-          return false;
+          return fail(fails_.fit);
         }
         const std::array<u32, 4> t{f[1], f[0], f[2], v};
         for (const auto& l : kTetFaces) ++added[face_key({t[l[0]], t[l[1]], t[l[2]]})];
@@ -630,7 +636,7 @@ class Conformity {
         const auto it = face_count_.find(k);
         const int total = n + (it == face_count_.end() ? 0 : it->second);
         if (on_v ? total != 2 : total != 1) {
-          return false;
+          return fail(fails_.fit);
         }
       }
     }
@@ -720,6 +726,9 @@ class Conformity {
       return s == Sign::Zero ? 0 : s == sense ? 1 : -1;
     };
     std::vector<u32> ring = poly;
+    // A fan of one sliver along the edge (the rounded point slightly off the edge's line): the
+    // edge itself is what is left of it; the other face's polygon closes the tet on it.
+    if (ring.size() == 2 && !next.count(poly.back())) return true;
     if (ring.size() < 3) return false;
     // Ear clipping, the ear with the largest smallest angle first (so that thin polygons along
     // an edge are not cut into needles whose planes the rounding of their points tilts).
@@ -827,6 +836,12 @@ class Conformity {
   std::unordered_map<FaceKey, std::array<u32, 3>, FaceKeyHash> boundary_;
   std::unordered_map<FaceKey, int, FaceKeyHash> face_count_;  // faces of the tets
   std::unordered_map<u32, u32> copy_of_;
+  Failures fails_;
+
+  static bool fail(std::size_t& counter) {
+    ++counter;
+    return false;
+  }
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -892,6 +907,10 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
   s["steiner_on_faces"] = double(rec.steiner_faces());
   s["steiner_left_on_surface"] = double(left);
   s["steiner_copies"] = double(conf.copies());
+  s["conformity_failed_fan"] = double(conf.failures().fan);
+  s["conformity_failed_polygon"] = double(conf.failures().polygon);
+  s["conformity_failed_position"] = double(conf.failures().position);
+  s["conformity_failed_fit"] = double(conf.failures().fit);
   s["recovery_seconds"] = t_recover;
   s["seconds"] = seconds_since(t0);
   return result;
