@@ -616,9 +616,26 @@ class Conformity {
         if (g == kNone) return fail(fails_.fan);
         by_face[g].push_back(f);
       }
-      for (const auto& [g, fan] : by_face)
-        if (!retriangulate(g, fan, wedges[w].new_faces)) return fail(fails_.polygon);
-      if (!position(v, wedges[w], place[w])) return fail(fails_.position);
+      // Each polygon has a few triangulations (the best ears', fans from its vertices); the
+      // rounding of nearly collinear points tilts thin triangles, so a combination whose
+      // star has no interior may have a neighbour that does.
+      std::vector<std::vector<std::vector<std::array<u32, 3>>>> options;
+      for (const auto& [g, fan] : by_face) {
+        options.emplace_back();
+        if (!retriangulate(g, fan, options.back())) return fail(fails_.polygon);
+      }
+      std::vector<std::size_t> pick(options.size(), 0);
+      bool placed = false;
+      for (int tries = 0; tries < 32 && !placed; ++tries) {
+        wedges[w].new_faces.clear();
+        for (std::size_t f = 0; f < options.size(); ++f)
+          for (const auto& t : options[f][pick[f]]) wedges[w].new_faces.push_back(t);
+        placed = position(v, wedges[w], place[w]);
+        std::size_t f = 0;
+        while (f < pick.size() && ++pick[f] == options[f].size()) pick[f++] = 0;
+        if (f == pick.size()) break;
+      }
+      if (!placed) return fail(fails_.position);
     }
     // The new tets must fit the mesh: their faces on the polygons are new, their faces on v
     // close up with the old fan faces and with each other.
@@ -686,10 +703,11 @@ class Conformity {
     return n;
   }
 
-  /// The fan's outer polygon on input face g, triangulated without the fan's centre by ear
-  /// clipping in g's projection plane (exact orient2d); false when no ear is left.
+  /// The fan's outer polygon on input face g, triangulated without the fan's centre, in g's
+  /// projection plane (exact orient2d): by ear clipping, best ears first, then as fans from each
+  /// vertex that sees the whole polygon. False when there is no triangulation.
   bool retriangulate(u32 g, const std::vector<std::array<u32, 3>>& fan,
-                     std::vector<std::array<u32, 3>>& out) const {
+                     std::vector<std::vector<std::array<u32, 3>>>& options) const {
     // Link edges x -> y of the outward faces (v, x, y); the polygon follows them.
     std::unordered_map<u32, u32> next;
     std::unordered_set<u32> has_prev;
@@ -728,8 +746,32 @@ class Conformity {
     std::vector<u32> ring = poly;
     // A fan of one sliver along the edge (the rounded point slightly off the edge's line): the
     // edge itself is what is left of it; the other face's polygon closes the tet on it.
-    if (ring.size() == 2 && !next.count(poly.back())) return true;
+    if (ring.size() == 2 && !next.count(poly.back())) {
+      options.emplace_back();
+      return true;
+    }
     if (ring.size() < 3) return false;
+    // A triangle of the polygon: convex, and no other polygon vertex in it (closed).
+    auto ear = [&](u32 a, u32 b, u32 c) {
+      if (turn(a, b, c) <= 0) return false;
+      for (u32 x : poly) {
+        if (x == a || x == b || x == c) continue;
+        if (turn(a, b, x) >= 0 && turn(b, c, x) >= 0 && turn(c, a, x) >= 0) return false;
+      }
+      return true;
+    };
+    const std::size_t np = poly.size();
+    for (std::size_t k = 0; k < np; ++k) {
+      std::vector<std::array<u32, 3>> cone;
+      bool ok = true;
+      for (std::size_t i = 1; i + 1 < np && ok; ++i) {
+        const u32 a = poly[k], b = poly[(k + i) % np], c = poly[(k + i + 1) % np];
+        ok = ear(a, b, c);
+        cone.push_back({a, b, c});
+      }
+      if (ok) options.push_back(std::move(cone));
+    }
+    std::vector<std::array<u32, 3>> out;
     // Ear clipping, the ear with the largest smallest angle first (so that thin polygons along
     // an edge are not cut into needles whose planes the rounding of their points tilts).
     auto min_angle = [&](u32 a, u32 b, u32 c) {
@@ -760,12 +802,13 @@ class Conformity {
         const double angle = min_angle(a, b, c);
         if (angle > best_angle) best_angle = angle, best = i;
       }
-      if (best == ring.size()) return false;
+      if (best == ring.size()) return !options.empty();
       out.push_back({ring[(best + ring.size() - 1) % ring.size()], ring[best], ring[(best + 1) % ring.size()]});
       ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(best));
     }
-    if (turn(ring[0], ring[1], ring[2]) <= 0) return false;
+    if (turn(ring[0], ring[1], ring[2]) <= 0) return !options.empty();
     out.push_back({ring[0], ring[1], ring[2]});
+    options.insert(options.begin(), std::move(out));
     return true;
   }
 
