@@ -195,6 +195,30 @@ TEST(Delaunay3, IncrementalInsertion) {
   expect_delaunay(pts, dt.finite_tets(), all(pts.size()));
 }
 
+TEST(Delaunay3, InsertIfLeavesARefusedPointOut) {
+  const auto pts = lattice(3);
+  Delaunay3 dt(pts);
+  const auto before = canonical(dt.finite_tets());
+  std::size_t seen = 0;
+  const Delaunay3::CavityFilter refuse = [&](std::span<const std::uint32_t> cavity) {
+    seen = cavity.size();
+    return false;
+  };
+  EXPECT_EQ(dt.insert_if({0.9, 1.1, 0.7}, refuse), Delaunay3::kNone);
+  EXPECT_GT(seen, 0u);
+  EXPECT_EQ(canonical(dt.finite_tets()), before);
+  EXPECT_EQ(dt.points().size(), pts.size());
+  const Delaunay3::CavityFilter accept = [](std::span<const std::uint32_t>) { return true; };
+  EXPECT_EQ(dt.insert_if(pts[5], accept), Delaunay3::kNone);  // a duplicate
+  const std::uint32_t v = dt.insert_if({0.9, 1.1, 0.7}, accept);
+  EXPECT_EQ(v, pts.size());
+  EXPECT_FALSE(dt.new_cells().empty());
+  for (std::uint32_t c : dt.new_cells()) {
+    const auto& cv = dt.cells()[c].v;
+    EXPECT_NE(std::find(cv.begin(), cv.end(), v), cv.end());
+  }
+}
+
 TEST(Delaunay3, DegenerateInputIsRefused) {
   EXPECT_THROW(Delaunay3(std::vector<Point3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}),
                std::invalid_argument);

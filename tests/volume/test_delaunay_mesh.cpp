@@ -82,6 +82,22 @@ TEST(DelaunayMesh, SchoenhardtPolyhedron) {
   EXPECT_GT(r.mesh.points.size(), s.points.size());
 }
 
+TEST(DelaunayMesh, RefinementInsideLiftsTheWorstTet) {
+  // The paper's method uses only the surface's points: slivers between them stay. Refinement
+  // adds circumcentres inside; no surface face is lost (the certificate says so).
+  const TriangleSoup s = make_icosphere(3);
+  DelaunayMeshOptions paper;
+  paper.refine_quality = 0;
+  const VolumeResult plain = mesh_delaunay(s, paper), refined = mesh_delaunay(s);
+  expect_certified(s, plain, "sphere, no refinement");
+  expect_certified(s, refined, "sphere, refined");
+  EXPECT_EQ(plain.stats.at("refinement_points"), 0);
+  EXPECT_GT(refined.stats.at("refinement_points"), 0);
+  const double q0 = quality_report(plain.mesh).q_min, q1 = quality_report(refined.mesh).q_min;
+  EXPECT_LT(q0, 0.05);
+  EXPECT_GT(q1, 0.1);
+}
+
 TEST(DelaunayMesh, Deterministic) {
   const TriangleSoup s = dented_box(5, 0.3);
   const VolumeResult a = mesh_delaunay(s), b = mesh_delaunay(s);

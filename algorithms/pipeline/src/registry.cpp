@@ -97,6 +97,10 @@ DelaunayMeshOptions delaunay_options(const Params& p) {
   o.max_steiner = static_cast<std::size_t>(int_in(p, "max_steiner", 0, 0, 1 << 30));
   o.max_rounds = int_in(p, "max_rounds_recovery", o.max_rounds, 1, 1000000);
   o.max_layers = int_in(p, "max_layers", o.max_layers, 0, 1000);
+  o.min_layers = int_in(p, "min_layers", o.min_layers, 0, 1000);
+  o.quality_layers = int_in(p, "quality_layers", o.quality_layers, 0, 1000);
+  o.accept_quality = non_negative(p, "accept_quality", o.accept_quality);
+  o.refine_quality = non_negative(p, "refine_quality", o.refine_quality);
   return o;
 }
 

@@ -166,7 +166,19 @@ std::uint32_t Delaunay3::insert(const Point3& p, std::uint32_t hint) {
   return v;
 }
 
-std::uint32_t Delaunay3::insert_vertex(std::uint32_t idx, std::uint32_t hint) {
+std::uint32_t Delaunay3::insert_if(const Point3& p, const CavityFilter& accept, std::uint32_t hint) {
+  if (cells_.empty()) throw std::logic_error("Delaunay3::insert_if: the triangulation is not started");
+  const auto idx = static_cast<std::uint32_t>(points_.size());
+  points_.push_back(p);
+  const std::uint32_t v = insert_vertex(idx, hint, &accept);
+  if (v != idx) {
+    points_.pop_back();
+    return kNone;
+  }
+  return v;
+}
+
+std::uint32_t Delaunay3::insert_vertex(std::uint32_t idx, std::uint32_t hint, const CavityFilter* accept) {
   const Point3 p = points_[idx];
   const std::uint32_t start = locate(p, hint);
   if (finite(start))
@@ -175,7 +187,6 @@ std::uint32_t Delaunay3::insert_vertex(std::uint32_t idx, std::uint32_t hint) {
         ++stats_.duplicates;
         return w;
       }
-  ++stats_.inserted;
 
   // The cavity: the cells in conflict, found from the located one (which is).
   stamp_ += 2;
@@ -202,6 +213,8 @@ std::uint32_t Delaunay3::insert_vertex(std::uint32_t idx, std::uint32_t hint) {
       boundary_.emplace_back(x, j);
     }
   }
+  if (accept && !(*accept)(cavity_)) return kNone;
+  ++stats_.inserted;
   stats_.conflict_cells += cavity_.size();
 
   // The cone from p over the cavity's boundary. New cells are written into fresh slots (the
@@ -214,6 +227,7 @@ std::uint32_t Delaunay3::insert_vertex(std::uint32_t idx, std::uint32_t hint) {
   const std::uint32_t gen = ++edge_gen_;
   const int shift = 64 - std::countr_zero(table);
   std::uint32_t made = kNone;
+  made_.clear();
   std::vector<Cell>& fresh = fresh_;
   fresh.resize(nb);
   for (std::size_t b = 0; b < nb; ++b) {
@@ -257,6 +271,7 @@ std::uint32_t Delaunay3::insert_vertex(std::uint32_t idx, std::uint32_t hint) {
       }
     }
     if (made == kNone || finite(id)) made = id;
+    made_.push_back(id);
   }
   last_ = made;
   return idx;

@@ -46,7 +46,7 @@ Point3 normal(const Point3& a, const Point3& b, const Point3& c) {
 
 // Where a vertex of the recovery lies: an input vertex, a Steiner point on an input edge or on
 // an input triangle.
-enum class Kind : std::uint8_t { Input, OnEdge, OnFace };
+enum class Kind : std::uint8_t { Input, OnEdge, OnFace, Interior };
 
 // ---------------------------------------------------------------------------------------------
 // Stage 1 and 2: the conforming Delaunay triangulation and the inside cells.
@@ -97,8 +97,14 @@ class Recovery {
     }
   }
 
-  /// The cells inside the surface (by its orientation), as tets on the recovery's vertices.
+  /// Labels the cells inside or outside the surface, by its orientation (exact).
+  void classify();
+  /// The cells inside, as tets on the recovery's vertices (after classify()).
   std::vector<std::array<u32, 4>> inside_cells() const;
+  /// Delaunay refinement inside: the circumcentre of every inside cell of quality below q_bad
+  /// is inserted when the cells it takes are all inside (so no surface face or edge is lost);
+  /// at most max_points points. Returns how many were inserted.
+  std::size_t refine(double q_bad, std::size_t max_points);
 
   bool on_face(u32 v, u32 f) const {
     switch (kind_[v]) {
@@ -110,6 +116,8 @@ class Recovery {
       }
       case Kind::OnFace:
         return owner_[v] == f;
+      case Kind::Interior:
+        return false;
     }
     return false;
   }
@@ -119,6 +127,7 @@ class Recovery {
       case Kind::Input: return vertex_faces_[v];
       case Kind::OnEdge: return edge_faces_[owner_[v]];
       case Kind::OnFace: return {owner_[v]};
+      case Kind::Interior: return {};
     }
     return {};
   }
@@ -351,6 +360,7 @@ class Recovery {
   int max_rounds_ = 0;
   std::vector<Kind> kind_;
   std::vector<u32> owner_;
+  std::vector<std::uint8_t> label_;  // per cell: 1 inside, 2 outside
   std::vector<std::vector<u32>> vertex_faces_;
   std::vector<std::array<u32, 2>> edges_;
   std::vector<std::vector<u32>> edge_faces_;
@@ -359,11 +369,12 @@ class Recovery {
   std::vector<std::vector<u32>> face_points_;
 };
 
-std::vector<std::array<u32, 4>> Recovery::inside_cells() const {
+void Recovery::classify() {
   const auto& cells = dt_.cells();
   const auto& P = dt_.points();
   // 0 unknown, 1 inside, 2 outside.
-  std::vector<std::uint8_t> label(cells.size(), 0);
+  std::vector<std::uint8_t>& label = label_;
+  label.assign(cells.size(), 0);
   std::vector<u32> stack;
   auto set = [&](u32 c, std::uint8_t l) {
     if (label[c] == l) return;
@@ -406,13 +417,62 @@ std::vector<std::array<u32, 4>> Recovery::inside_cells() const {
       set(n, label[c]);
     }
   }
-  std::vector<std::array<u32, 4>> out;
   for (u32 c = 0; c < cells.size(); ++c)
-    if (dt_.alive(c) && dt_.finite(c)) {
-      if (label[c] == 0) throw std::runtime_error("Delaunay method: cell not classified");
-      if (label[c] == 1) out.push_back(cells[c].v);
-    }
+    if (dt_.alive(c) && label[c] == 0) throw std::runtime_error("Delaunay method: cell not classified");
+}
+
+std::vector<std::array<u32, 4>> Recovery::inside_cells() const {
+  std::vector<std::array<u32, 4>> out;
+  for (u32 c = 0; c < dt_.cells().size(); ++c)
+    if (dt_.alive(c) && label_[c] == 1) out.push_back(dt_.cells()[c].v);
   return out;
+}
+
+std::size_t Recovery::refine(double q_bad, std::size_t max_points) {
+  const auto& cells = dt_.cells();
+  auto q_of = [&](u32 c) {
+    const auto& v = cells[c].v;
+    const auto& P = dt_.points();
+    return quality(P[v[0]], P[v[1]], P[v[2]], P[v[3]]);
+  };
+  std::vector<std::pair<u32, std::array<u32, 4>>> queue;
+  for (u32 c = 0; c < cells.size(); ++c)
+    if (dt_.alive(c) && label_[c] == 1 && q_of(c) < q_bad) queue.push_back({c, cells[c].v});
+  const Delaunay3::CavityFilter inside = [&](std::span<const u32> cavity) {
+    for (u32 x : cavity)
+      if (label_[x] != 1) return false;
+    return true;
+  };
+  std::size_t added = 0;
+  for (std::size_t i = 0; i < queue.size() && added < max_points; ++i) {
+    const auto [c, was] = queue[i];
+    if (!dt_.alive(c) || cells[c].v != was) continue;  // replaced since
+    const auto& P = dt_.points();
+    const Point3 &a = P[was[0]], &b = P[was[1]], &cc = P[was[2]], &d = P[was[3]];
+    // The circumcentre, in doubles relative to a.
+    const Point3 u{b.x - a.x, b.y - a.y, b.z - a.z}, v{cc.x - a.x, cc.y - a.y, cc.z - a.z},
+        w{d.x - a.x, d.y - a.y, d.z - a.z};
+    const double uu = u.x * u.x + u.y * u.y + u.z * u.z, vv = v.x * v.x + v.y * v.y + v.z * v.z,
+                 ww = w.x * w.x + w.y * w.y + w.z * w.z;
+    const Point3 vw = normal({0, 0, 0}, v, w), wu = normal({0, 0, 0}, w, u), uv = normal({0, 0, 0}, u, v);
+    const double det = 2 * (u.x * vw.x + u.y * vw.y + u.z * vw.z);
+    if (!(std::fabs(det) > 0)) continue;
+    const Point3 x{a.x + (uu * vw.x + vv * wu.x + ww * uv.x) / det,
+                   a.y + (uu * vw.y + vv * wu.y + ww * uv.y) / det,
+                   a.z + (uu * vw.z + vv * wu.z + ww * uv.z) / det};
+    if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z)) continue;
+    const u32 p = dt_.insert_if(x, inside, c);
+    if (p == Delaunay3::kNone) continue;
+    kind_.push_back(Kind::Interior);
+    owner_.push_back(kNone);
+    ++added;
+    if (label_.size() < cells.size()) label_.resize(cells.size(), 0);
+    for (u32 n : dt_.new_cells()) {
+      label_[n] = 1;
+      if (q_of(n) < q_bad) queue.push_back({n, cells[n].v});
+    }
+  }
+  return added;
 }
 
 // The point deepest inside the half-spaces n_i . (x - p_i) > 0 (n_i unit normals) within the box
@@ -921,6 +981,12 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
   Recovery rec(pts, faces, options);
   rec.recover();
   const double t_recover = seconds_since(t0);
+  rec.classify();
+  const std::size_t refined =
+      options.refine_quality > 0 ? rec.refine(options.refine_quality, options.max_refine_points
+                                                                         ? options.max_refine_points
+                                                                         : 4 * pts.size() + 1000)
+                                 : 0;
   Conformity conf(rec, rec.inside_cells());
   const std::size_t left = conf.run();
   TetMesh m = conf.mesh(labels);
@@ -950,6 +1016,7 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
   s["steiner_on_faces"] = double(rec.steiner_faces());
   s["steiner_left_on_surface"] = double(left);
   s["steiner_copies"] = double(conf.copies());
+  s["refinement_points"] = double(refined);
   s["conformity_failed_fan"] = double(conf.failures().fan);
   s["conformity_failed_polygon"] = double(conf.failures().polygon);
   s["conformity_failed_position"] = double(conf.failures().position);
@@ -1021,9 +1088,15 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
   if (r.leftover.triangles.empty()) return r;
   // The Delaunay method on the leftover; where it cannot keep the cavity's surface (thin,
   // badly shaped cavities), on the cavity grown by layers of the AFT's tets around it.
+  // A valid cavity mesh whose worst tet is below accept_quality is kept as a candidate while
+  // up to quality_layers more layers are tried for a better one.
   std::string why;
   bool whole = false;
-  for (int layers = 0; layers <= delaunay.max_layers && !whole; ++layers) {
+  VolumeResult best;
+  double best_q = -1;
+  int first_ok = -1;
+  for (int layers = delaunay.min_layers; layers <= delaunay.max_layers && !whole; ++layers) {
+    if (first_ok >= 0 && layers > first_ok + delaunay.quality_layers) break;
     std::vector<bool> keep;
     TriangleSoup cavity;
     grow_cavity(r.mesh, r.leftover, layers, keep, cavity);
@@ -1064,8 +1137,15 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
     out.stats["delaunay_layers"] = layers;
     out.stats["delaunay_cavity_faces"] = double(cavity.triangles.size());
     out.stats["tets"] = double(out.mesh.tets.size());
-    out.stats["seconds"] = seconds_since(t0);
-    return out;
+    const double q = quality_report(out.mesh).q_min;
+    out.stats["q_min"] = q;
+    if (first_ok < 0) first_ok = layers;
+    if (q > best_q) best_q = q, best = std::move(out);
+    if (best_q >= delaunay.accept_quality) break;
+  }
+  if (best_q >= -0.5) {
+    best.stats["seconds"] = seconds_since(t0);
+    return best;
   }
   throw std::runtime_error("aft+delaunay: the Delaunay fallback could not mesh the " +
                            std::to_string(r.leftover.triangles.size()) +

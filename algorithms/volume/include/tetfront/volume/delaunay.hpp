@@ -20,6 +20,7 @@
 #include <array>
 #include <bit>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -50,6 +51,14 @@ class Delaunay3 {
   /// triangulation to be started (four affinely independent points). `hint`: a cell to walk from.
   std::uint32_t insert(const Point3& p, std::uint32_t hint = kNone);
 
+  /// Decides on the cells a new point would replace (its cavity, which holds the located cell).
+  using CavityFilter = std::function<bool(std::span<const std::uint32_t> cavity)>;
+  /// Inserts p unless `accept` refuses its cavity or p equals a vertex; kNone then, and the
+  /// triangulation is unchanged.
+  std::uint32_t insert_if(const Point3& p, const CavityFilter& accept, std::uint32_t hint = kNone);
+  /// The cells the last insertion made.
+  const std::vector<std::uint32_t>& new_cells() const { return made_; }
+
   const std::vector<Point3>& points() const { return points_; }
   const std::vector<Cell>& cells() const { return cells_; }
   bool alive(std::uint32_t c) const { return cells_[c].adj[0] != kNone; }
@@ -68,7 +77,7 @@ class Delaunay3 {
  private:
   void start(std::span<const Point3> pts, std::span<const std::uint32_t> order);
   /// Inserts points_[idx]; returns idx, or the vertex equal to it (idx then stays unused).
-  std::uint32_t insert_vertex(std::uint32_t idx, std::uint32_t hint);
+  std::uint32_t insert_vertex(std::uint32_t idx, std::uint32_t hint, const CavityFilter* accept = nullptr);
   bool conflict(std::uint32_t c, const Point3& p) const;
   std::uint32_t new_cell();
 
@@ -86,6 +95,7 @@ class Delaunay3 {
   std::vector<std::uint32_t> stack_, cavity_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> boundary_;  // (cell, face)
   std::vector<Cell> fresh_;
+  std::vector<std::uint32_t> made_;
   struct EdgeSlot {
     std::uint64_t key;
     std::uint32_t link, gen;

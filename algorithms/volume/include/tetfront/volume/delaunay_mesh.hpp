@@ -35,10 +35,19 @@ namespace tetfront {
 struct DelaunayMeshOptions {
   std::size_t max_steiner = 0;  ///< cap on recovery's Steiner points (0: 20 N_V + 1000)
   int max_rounds = 500;         ///< cap on recovery rounds
+  /// Delaunay refinement after recovery: circumcentres of inside tets with q_T below this are
+  /// inserted where they take no surface face or edge (0: none, the paper's method).
+  double refine_quality = 0.2;
+  std::size_t max_refine_points = 0;  ///< cap on refinement points (0: 4 N_V + 1000)
   /// aft+delaunay: where the cavity the AFT left cannot be meshed with its surface kept, the
   /// cavity grown by one layer of the AFT's tets after another is tried, up to this many (or
   /// until it is the whole domain).
   int max_layers = 16;
+  int min_layers = 0;  ///< aft+delaunay: layers of AFT tets taken into the cavity from the start
+  /// aft+delaunay: a merged mesh with q_min below accept_quality is kept while up to
+  /// quality_layers more layers are tried; the best is returned.
+  double accept_quality = 1e-3;
+  int quality_layers = 2;
 };
 
 /// The Delaunay method on the whole input. Throws std::invalid_argument on a surface it cannot
