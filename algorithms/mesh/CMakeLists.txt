@@ -4,6 +4,7 @@ add_library(tetfront_mesh
   src/surface_mesh.cpp
   src/tet_mesh.cpp
   src/io_read.cpp
+  src/io_polygon.cpp
   src/io_write.cpp
   src/surface_check.cpp
   src/certificate.cpp

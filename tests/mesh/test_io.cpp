@@ -24,6 +24,7 @@
 
 #include "tetfront/kernel/measures.hpp"
 #include "tetfront/mesh/io.hpp"
+#include "tetfront/mesh/surface_check.hpp"
 
 namespace tetfront {
 namespace {
@@ -558,6 +559,62 @@ TEST(IoRead, GzippedFilesReadLikeTheirInnerFormat) {
   std::ofstream(bad, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
   expect_io_error([&] { read_surface(bad); }, bad, "gzip");
   expect_io_error([&] { write_surface(dir / "x.off.gz", a); }, dir / "x.off.gz", "compressed");
+}
+
+
+// Polygon faces are cut into triangles that keep their orientation: an L-shaped prism whose two
+// caps are non-convex hexagons and whose sides are quads, in OFF, OBJ and PLY. The result is a
+// valid closed surface (the surface checks) with the prism's volume.
+TEST(IoRead, PolygonFacesAreTriangulated) {
+  const char* pts[] = {"0 0 0", "2 0 0", "2 1 0", "1 1 0", "1 2 0", "0 2 0",
+                       "0 0 1", "2 0 1", "2 1 1", "1 1 1", "1 2 1", "0 2 1"};
+  // Bottom (outward -z, so clockwise seen from above), top, six sides; 0-based.
+  const std::vector<std::vector<int>> faces{{0, 5, 4, 3, 2, 1}, {6, 7, 8, 9, 10, 11}};
+  std::vector<std::vector<int>> all = faces;
+  for (int i = 0; i < 6; ++i) all.push_back({i, (i + 1) % 6, 6 + (i + 1) % 6, 6 + i});
+  TempDir dir;
+  {
+    std::ofstream off(dir / "l.off");
+    off << "OFF\n12 8 0\n";
+    for (const char* p : pts) off << p << "\n";
+    for (const auto& f : all) {
+      off << f.size();
+      for (int v : f) off << " " << v;
+      off << "\n";
+    }
+    std::ofstream obj(dir / "l.obj");
+    for (const char* p : pts) obj << "v " << p << "\n";
+    for (const auto& f : all) {
+      obj << "f";
+      for (int v : f) obj << " " << v + 1;
+      obj << "\n";
+    }
+    std::ofstream ply(dir / "l.ply");
+    ply << "ply\nformat ascii 1.0\nelement vertex 12\nproperty double x\nproperty double y\n"
+           "property double z\nelement face 8\nproperty list uchar int vertex_indices\nend_header\n";
+    for (const char* p : pts) ply << p << "\n";
+    for (const auto& f : all) {
+      ply << f.size();
+      for (int v : f) ply << " " << v;
+      ply << "\n";
+    }
+  }
+  for (const char* name : {"l.off", "l.obj", "l.ply"}) {
+    const TriangleSoup s = read_surface(dir / name);
+    EXPECT_EQ(s.triangles.size(), 2u * 4 + 6u * 2) << name;  // hexagons: 4 each, quads: 2
+    const SurfaceReport r = check_surface(s);
+    EXPECT_TRUE(r.valid()) << name << ": " << (r.problems.empty() ? "" : r.problems[0].message);
+    double volume = 0;
+    for (const Triangle& t : s.triangles) {
+      const Point3 &a = s.point(t.v[0]), &b = s.point(t.v[1]), &c = s.point(t.v[2]);
+      volume += (a.x * (b.y * c.z - b.z * c.y) - a.y * (b.x * c.z - b.z * c.x) +
+                 a.z * (b.x * c.y - b.y * c.x)) / 6;
+    }
+    EXPECT_DOUBLE_EQ(volume, 3.0) << name;
+  }
+  // A polygon with a repeated vertex has no triangulation: an error naming the face's line.
+  std::ofstream(dir / "bad.off") << "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n5 0 1 2 0 3\n";
+  expect_io_error([&] { read_surface(dir / "bad.off"); }, dir / "bad.off", "face 0 (a polygon of 5 vertices)");
 }
 
 }  // namespace

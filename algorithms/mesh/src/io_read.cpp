@@ -8,6 +8,7 @@
 #include <cstring>
 #include <string>
 
+#include "io_polygon.hpp"
 #include "io_read_ply.hpp"
 #include "io_read_volume.hpp"
 #include <zlib.h>
@@ -72,6 +73,8 @@ TriangleSoup read_off(const std::filesystem::path& file, std::string_view data) 
   TriangleSoup s;
   c.reserve(s.points, nv, 6);     // "0 0 0\n"
   c.reserve(s.triangles, nf, 8);  // "3 0 1 2\n"
+  io_detail::Polygons polygons;
+  std::vector<std::uint32_t> poly;
   for (std::size_t i = 0; i < nv; ++i) {
     if (!c.line_tokens(tk))
       c.fail("file ends in the vertex list after " + std::to_string(i) + " of " +
@@ -86,15 +89,21 @@ TriangleSoup read_off(const std::filesystem::path& file, std::string_view data) 
       c.fail("file ends in the face list after " + std::to_string(i) + " of " +
              std::to_string(nf) + " faces");
     const auto k = c.integer(tk[0], "the face's vertex count", 0, std::numeric_limits<int>::max());
-    if (k != 3)
-      c.fail("face " + std::to_string(i) + " has " + std::to_string(k) +
-             " vertices; only triangles are supported (triangulate the surface first)");
-    if (tk.size() < 4) c.fail("expected 3 vertex indices, got " + std::to_string(tk.size() - 1));
-    Triangle t;
-    for (int j = 0; j < 3; ++j)
-      t.v[j] = io_detail::vertex_index(c, tk[1 + j], 0, nv);
-    s.triangles.push_back(t);
+    if (k < 3) c.fail("face " + std::to_string(i) + " has " + std::to_string(k) + " vertices; a face needs 3 or more");
+    if (tk.size() < static_cast<std::size_t>(k) + 1)
+      c.fail("expected " + std::to_string(k) + " vertex indices, got " + std::to_string(tk.size() - 1));
+    if (k == 3) {
+      Triangle t;
+      for (int j = 0; j < 3; ++j) t.v[j] = io_detail::vertex_index(c, tk[1 + j], 0, nv);
+      s.triangles.push_back(t);
+    } else {
+      poly.clear();
+      for (std::int64_t j = 0; j < k; ++j)
+        poly.push_back(io_detail::vertex_index(c, tk[1 + j], 0, nv).value);
+      polygons.add(poly, c.line(), i);
+    }
   }
+  io_detail::triangulate_polygons(file, polygons, s);
   return s;
 }
 
@@ -235,6 +244,9 @@ TriangleSoup read_obj(const std::filesystem::path& file, std::string_view data) 
   s.points.reserve(data.size() / 64);  // a guess: an OBJ vertex line is some 30 bytes
   std::int64_t max_index = 0;  // positive indices may point forward: checked at the end
   long max_index_line = 0;
+  io_detail::Polygons polygons;  // triangulated at the end, when every vertex is known
+  std::vector<std::uint32_t> poly;
+  std::size_t faces = 0;
   while (c.line_tokens(tk)) {
     const std::string_view k = tk[0];
     if (k == "v") {
@@ -244,11 +256,10 @@ TriangleSoup read_obj(const std::filesystem::path& file, std::string_view data) 
       io_detail::check_finite(c, p, "vertex", static_cast<std::int64_t>(s.points.size() + 1));
       s.points.push_back(p);
     } else if (k == "f") {
-      if (tk.size() != 4)
-        c.fail("face has " + std::to_string(tk.size() - 1) +
-               " vertices; only triangles are supported (triangulate the surface first)");
-      Triangle t;
-      for (int j = 0; j < 3; ++j) {
+      if (tk.size() < 4)
+        c.fail("face has " + std::to_string(tk.size() - 1) + " vertices; a face needs 3 or more");
+      poly.clear();
+      for (std::size_t j = 0; j + 1 < tk.size(); ++j) {
         const std::string_view ref = tk[1 + j];
         // v, v/vt, v/vt/vn or v//vn: only v is used, but the form is checked.
         const auto slash = ref.find('/');
@@ -280,9 +291,14 @@ TriangleSoup read_obj(const std::filesystem::path& file, std::string_view data) 
           max_index = i;
           max_index_line = c.line();
         }
-        t.v[j] = VertexId(static_cast<std::uint32_t>(i - 1));
+        poly.push_back(static_cast<std::uint32_t>(i - 1));
       }
-      s.triangles.push_back(t);
+      if (poly.size() == 3) {
+        s.triangles.push_back({{VertexId(poly[0]), VertexId(poly[1]), VertexId(poly[2])}, 0});
+      } else {
+        polygons.add(poly, c.line(), faces);
+      }
+      ++faces;
     } else if (!obj_ignored(k)) {
       c.fail("unsupported OBJ statement " + shown(k) +
              " (only v and f are read; free-form geometry is not supported)");
@@ -293,6 +309,7 @@ TriangleSoup read_obj(const std::filesystem::path& file, std::string_view data) 
                   "vertex index " + std::to_string(max_index) + " is out of range: the file has " +
                       std::to_string(s.points.size()) + " vertices (valid 1.." +
                       std::to_string(s.points.size()) + ")");
+  io_detail::triangulate_polygons(file, polygons, s);
   return s;
 }
 

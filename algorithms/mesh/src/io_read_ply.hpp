@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "io_polygon.hpp"
 #include "io_text.hpp"
 
 namespace tetfront::io_detail {
@@ -63,6 +64,7 @@ class PlyAscii {
   static std::size_t min_bytes(PlyType) { return 2; }  // a digit and a separator
   static bool binary() { return false; }
   [[noreturn]] void fail(const std::string& msg) const { c_.fail(msg); }
+  long line() const { return c_.line(); }
   void set_context(const PlyElement& e, std::uint64_t i) {
     e_ = &e;
     i_ = i;
@@ -107,6 +109,7 @@ class PlyBinary {
   std::size_t remaining() const { return data_.size() - pos_; }
   static std::size_t min_bytes(PlyType t) { return ply_size(t); }
   static bool binary() { return true; }
+  static long line() { return 0; }
   [[noreturn]] void fail(const std::string& msg) const {
     throw IoError(file_, 0, msg + " (at byte " + std::to_string(pos_) + ")");
   }
@@ -156,6 +159,8 @@ template <class Source>
 TriangleSoup read_ply_body(Source& src, const std::vector<PlyElement>& elements,
                            std::uint64_t n_vertices) {
   TriangleSoup s;
+  Polygons polygons;  // triangulated at the end, when every vertex is known
+  std::vector<std::uint32_t> poly;
   for (const PlyElement& e : elements) {
     if (e.props.empty()) continue;  // instances of nothing take no bytes
     std::size_t min_bytes = 0;
@@ -176,6 +181,7 @@ TriangleSoup read_ply_body(Source& src, const std::vector<PlyElement>& elements,
       src.set_context(e, i);
       double xyz[3] = {0, 0, 0};
       Triangle t;
+      bool is_polygon = false;
       for (const auto& p : e.props) {
         if (!p.list) {
           const double v = src.real(p.type);
@@ -189,16 +195,22 @@ TriangleSoup read_ply_body(Source& src, const std::vector<PlyElement>& elements,
           src.skip(p.type, static_cast<std::uint64_t>(n));
           continue;
         }
-        if (n != 3)
-          src.fail("face " + std::to_string(i) + " has " + std::to_string(n) +
-                   " vertices; only triangles are supported (triangulate the surface first)");
-        for (int j = 0; j < 3; ++j) {
+        if (n < 3)
+          src.fail("face " + std::to_string(i) + " has " + std::to_string(n) + " vertices; a face needs 3 or more");
+        poly.clear();
+        for (std::int64_t j = 0; j < n; ++j) {
           const std::int64_t v = src.integer(p.type);
           if (v < 0 || static_cast<std::uint64_t>(v) >= n_vertices)
             src.fail("vertex index " + std::to_string(v) + " of face " + std::to_string(i) +
                      " is out of range: the file has " + std::to_string(n_vertices) +
                      " vertices (valid 0.." + std::to_string(static_cast<std::int64_t>(n_vertices) - 1) + ")");
-          t.v[j] = VertexId(static_cast<std::uint32_t>(v));
+          poly.push_back(static_cast<std::uint32_t>(v));
+        }
+        if (n == 3) {
+          for (int j = 0; j < 3; ++j) t.v[j] = VertexId(poly[j]);
+        } else {
+          polygons.add(poly, src.line(), static_cast<std::size_t>(i));
+          is_polygon = true;
         }
       }
       if (vertex) {
@@ -207,9 +219,10 @@ TriangleSoup read_ply_body(Source& src, const std::vector<PlyElement>& elements,
           src.fail("vertex " + std::to_string(i) + " has a non-finite coordinate (NaN or infinity)");
         s.points.push_back(q);
       }
-      if (face) s.triangles.push_back(t);
+      if (face && !is_polygon) s.triangles.push_back(t);
     }
   }
+  triangulate_polygons(src.file(), polygons, s);
   return s;
 }
 
