@@ -1,5 +1,6 @@
 # Volume meshers. compare/: other meshers run on the same inputs for comparison (CGAL Mesh_3).
 add_library(tetfront_volume
+  compare/common.cpp
   compare/cgal_mesh3.cpp
 )
 add_library(tetfront::volume ALIAS tetfront_volume)

@@ -3,9 +3,11 @@ add_executable(volume_tests test_aft.cpp
   test_background_size.cpp
   test_face_table.cpp
   test_cgal_mesh3.cpp
+  test_compare_common.cpp
 )
 target_include_directories(volume_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..
-                           ${PROJECT_SOURCE_DIR}/algorithms/volume/aft)
+                           ${PROJECT_SOURCE_DIR}/algorithms/volume/aft
+                           ${PROJECT_SOURCE_DIR}/algorithms/volume/compare)
 target_link_libraries(volume_tests PRIVATE tetfront_volume tetfront_surface tetfront_mesh GTest::gtest_main)
 target_compile_options(volume_tests PRIVATE -Wall -Wextra)
 gtest_discover_tests(volume_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900)

@@ -32,7 +32,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <map>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -53,6 +52,7 @@
 
 #include "tetfront/kernel/predicates.hpp"
 #include "tetfront/mesh/certificate.hpp"
+#include "common.hpp"
 
 namespace tetfront {
 namespace {
@@ -63,35 +63,6 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 
 [[noreturn]] void reject(const std::string& why) {
   throw std::invalid_argument("mesh_cgal_mesh3: " + why);
-}
-
-/// Throws std::invalid_argument unless every triangle has three distinct vertices and every
-/// directed edge (a, b) is used by exactly one triangle and (b, a) by exactly one other: the
-/// surface is closed, edge-manifold and consistently oriented.
-void check_closed(const TriangleSoup& s) {
-  if (s.triangles.empty()) reject("the surface is empty");
-  std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
-  for (std::size_t t = 0; t < s.triangles.size(); ++t) {
-    const auto& v = s.triangles[t].v;
-    for (int k = 0; k < 3; ++k) {
-      if (!v[k].valid() || v[k].index() >= s.points.size())
-        reject("triangle " + std::to_string(t) + " refers to a missing vertex");
-      if (v[k] == v[(k + 1) % 3])
-        reject("triangle " + std::to_string(t) + " repeats vertex " + std::to_string(v[k].value));
-    }
-    for (int k = 0; k < 3; ++k) ++directed[{v[k].value, v[(k + 1) % 3].value}];
-  }
-  std::size_t open = 0, overused = 0;
-  for (const auto& [e, n] : directed) {
-    const auto it = directed.find({e.second, e.first});
-    const int back = it == directed.end() ? 0 : it->second;
-    if (n > 1 || back > 1) ++overused;
-    else if (back == 0) ++open;
-  }
-  if (open || overused)
-    reject("the surface is not closed and consistently oriented (" + std::to_string(open) +
-           " directed edges without their opposite, " + std::to_string(overused) +
-           " used more than once): every edge must be shared by exactly two triangles");
 }
 
 SurfaceMesh to_surface_mesh(const TriangleSoup& s) {
@@ -111,23 +82,12 @@ SurfaceMesh to_surface_mesh(const TriangleSoup& s) {
   return m;
 }
 
-double mean_edge_length(const TriangleSoup& s) {
-  double sum = 0;
-  for (const Triangle& t : s.triangles)
-    for (int k = 0; k < 3; ++k) {
-      const Point3& a = s.point(t.v[k]);
-      const Point3& b = s.point(t.v[(k + 1) % 3]);
-      sum += std::hypot(b.x - a.x, b.y - a.y, b.z - a.z);
-    }
-  return sum / (3.0 * double(s.triangles.size()));
-}
-
 struct Sizes {
   double facet_size, facet_distance, cell_size, edge_size;
 };
 
 Sizes derive_sizes(const TriangleSoup& s, const CgalMesh3Options& o) {
-  const double h = mean_edge_length(s);
+  const double h = compare::mean_edge_length(s);
   if (!(h > 0) || !std::isfinite(h)) reject("the surface has no positive mean edge length");
   Sizes z{o.facet_size > 0 ? o.facet_size : h, o.facet_distance > 0 ? o.facet_distance : h / 10,
           o.cell_size > 0 ? o.cell_size : h, 0};
@@ -255,9 +215,7 @@ VolumeResult run(const Domain& domain, const Sizes& z, const CgalMesh3Options& o
 }  // namespace
 
 VolumeResult mesh_cgal_mesh3(const TriangleSoup& surface, const CgalMesh3Options& options) {
-  check_closed(surface);
-  if (!(enclosed_volume(surface) > 0))
-    reject("the surface encloses no positive volume (it must be oriented outward)");
+  compare::check_closed_outward(surface, "mesh_cgal_mesh3");
   const Sizes sizes = derive_sizes(surface, options);
   SurfaceMesh sm = to_surface_mesh(surface);
 
