@@ -3,6 +3,7 @@ add_executable(volume_tests test_aft.cpp
   test_background_size.cpp
   test_face_table.cpp
   test_cgal_mesh3.cpp
+  test_compare_meshers.cpp
   test_compare_common.cpp
 )
 target_include_directories(volume_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..
