@@ -25,7 +25,8 @@ int mesh(const Args& args) {
   opts.add_options()("help,h", "show this help")("output,o", po::value(&out)->required(),
                                                   "output mesh file")(
       "mesher,m", po::value(&mesher)->default_value(mesher),
-      "volume mesher strategy: cgal-mesh3 (remeshes the surface) or aft (keeps it; may leave a front)")(
+      "volume mesher strategy: cgal-mesh3 (remeshes the surface), aft (keeps it; may leave a "
+      "front), or the comparison meshers that keep it: gmsh-delaunay, gmsh-hxt, netgen, tetgen")(
       "config,c", po::value(&config), "TOML file with a [mesher] table of options")(
       "coarsening,k", po::value(&coarsening), "aft: the coarsening factor k >= 1")(
       "leftover", po::value(&leftover),

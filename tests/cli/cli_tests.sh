@@ -32,6 +32,17 @@ expect 0 "check the aft mesh against its surface" -- "$tetfront" check "$work/cu
 expect 0 "mesh a cube with cgal-mesh3 into VTU" -- "$tetfront" mesh "$data/good/cube.off" -o "$work/cube.vtu"
 has out.txt "tets"
 
+# The comparison meshers keep the surface: check certifies their meshes against it.
+for m in gmsh-delaunay gmsh-hxt netgen tetgen; do
+  expect 0 "mesh a cube with $m" -- "$tetfront" mesh "$data/good/cube.off" -o "$work/cube_$m.mesh" --mesher "$m" --stats "$work/stats_$m.json"
+  expect 0 "check the $m mesh against its surface" -- "$tetfront" check "$work/cube_$m.mesh" --surface "$data/good/cube.off"
+done
+has stats_tetgen.json "tetgen_time_s"
+printf '[mesher]\nstrategy = "tetgen"\nswitches = "-pYqQ1.4"\nbinary = "no-such-tetgen"\n' > "$work/tetgen.toml"
+expect 1 "a missing tetgen program is a config error" -- "$tetfront" mesh "$data/good/cube.off" -o "$work/tg.mesh" --config "$work/tetgen.toml"
+has err.txt "tetgen.toml:4: mesh_tetgen: the TetGen program 'no-such-tetgen' was not found on PATH"
+no_file "$work/tg.mesh" "missing tetgen"
+
 # Built-in surfaces to files: valid, and the AFT closes them with a certified mesh.
 expect 0 "surface box" -- "$tetfront" surface box --n 6 -o "$work/box6.off"
 has out.txt "432 triangles"

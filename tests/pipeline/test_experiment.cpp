@@ -82,6 +82,19 @@ TEST(Experiment, ErrorsNameTheFileAndLine) {
        "bad_stat_columns.toml:1: 'stat_columns' must be an array of strings"},
       {"empty_sweep.toml", "[source]\nstrategy = \"box\"\nn = []\n[mesher]\nstrategy = \"cgal-mesh3\"\n",
        "empty_sweep.toml:3: 'n' is an empty sweep"},
+      // The comparison meshers check their keys and values like the others.
+      {"gmsh_key.toml", "[source]\nstrategy = \"box\"\n[mesher]\nstrategy = \"gmsh-hxt\"\nthreads = 2\n",
+       "gmsh_key.toml:5: unknown key 'threads' for strategy 'gmsh-hxt'"},
+      {"gmsh_type.toml", "[source]\nstrategy = \"box\"\n[mesher]\nstrategy = \"gmsh-delaunay\"\noptimize = 1\n",
+       "gmsh_type.toml:5: 'optimize' must be"},
+      {"netgen_range.toml", "[source]\nstrategy = \"box\"\n[mesher]\nstrategy = \"netgen\"\nfineness = 2.0\n",
+       "netgen_range.toml:5: 'fineness' must be in [0, 1]"},
+      {"netgen_key.toml", "[source]\nstrategy = \"box\"\n[mesher]\nstrategy = \"netgen\"\nmax_h = 0.1\n",
+       "netgen_key.toml:5: unknown key 'max_h' for strategy 'netgen'"},
+      {"tetgen_switches.toml", "[source]\nstrategy = \"box\"\n[mesher]\nstrategy = \"tetgen\"\nswitches = \"pYq1.4\"\n",
+       "tetgen_switches.toml:5: mesh_tetgen: switches \"pYq1.4\": must start with '-'"},
+      {"tetgen_binary.toml", "[source]\nstrategy = \"box\"\n[mesher]\nstrategy = \"tetgen\"\nbinary = \"no-such-tetgen\"\n",
+       "tetgen_binary.toml:5: mesh_tetgen: the TetGen program 'no-such-tetgen' was not found on PATH"},
   };
   for (const Case& c : cases) {
     const std::string err = error_of(write_config(c.file, c.text));

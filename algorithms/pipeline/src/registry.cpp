@@ -6,6 +6,9 @@
 #include "tetfront/surface/builtin.hpp"
 #include "tetfront/volume/aft.hpp"
 #include "tetfront/volume/cgal_mesh3.hpp"
+#include "tetfront/volume/gmsh_mesher.hpp"
+#include "tetfront/volume/netgen_mesher.hpp"
+#include "tetfront/volume/tetgen_mesher.hpp"
 
 namespace tetfront {
 namespace {
@@ -27,6 +30,25 @@ double non_negative(const Params& p, const std::string& key, double fallback) {
   const double v = p.get_double(key, fallback);
   if (!(v >= 0)) throw ConfigError(p.where(key) + ": '" + key + "' must be >= 0");
   return v;
+}
+
+double in_unit_interval(const Params& p, const std::string& key, double fallback) {
+  const double v = p.get_double(key, fallback);
+  if (!(v >= 0 && v <= 1)) throw ConfigError(p.where(key) + ": '" + key + "' must be in [0, 1]");
+  return v;
+}
+
+/// Gmsh's 3D Delaunay or HXT: `optimize` (Mesh.Optimize, default on), `verbose`.
+Strategy<VolumeStage> gmsh_strategy(GmshOptions::Algorithm algorithm, const char* name,
+                                    const char* summary) {
+  return {summary, [algorithm, name](const Params& p) -> VolumeStage {
+            GmshOptions o;
+            o.algorithm = algorithm;
+            o.optimize = p.get_bool("optimize", o.optimize);
+            o.verbose = p.get_bool("verbose", o.verbose);
+            p.reject_unknown(name);
+            return [o](const TriangleSoup& s) { return mesh_gmsh(s, o); };
+          }};
 }
 
 }  // namespace
@@ -136,6 +158,43 @@ const std::map<std::string, Strategy<VolumeStage>>& volume_strategies() {
           o.features = p.get_bool("features", o.features);
           p.reject_unknown("cgal-mesh3");
           return [o](const TriangleSoup& s) { return mesh_cgal_mesh3(s, o); };
+        }}},
+      {"gmsh-delaunay", gmsh_strategy(GmshOptions::Algorithm::Delaunay, "gmsh-delaunay",
+                                      "Gmsh's 3D Delaunay, one thread (keeps the surface)")},
+      {"gmsh-hxt", gmsh_strategy(GmshOptions::Algorithm::Hxt, "gmsh-hxt",
+                                 "Gmsh's HXT, one thread (keeps the surface)")},
+      {"netgen",
+       {"Netgen through nglib (keeps the surface)",
+        [](const Params& p) -> VolumeStage {
+          NetgenOptions o;
+          o.maxh = non_negative(p, "maxh", o.maxh);
+          o.fineness = in_unit_interval(p, "fineness", o.fineness);
+          o.grading = in_unit_interval(p, "grading", o.grading);
+          o.optsteps = int_in(p, "optsteps", o.optsteps, 0, 100);
+          o.verbose = p.get_bool("verbose", o.verbose);
+          p.reject_unknown("netgen");
+          return [o](const TriangleSoup& s) { return mesh_netgen(s, o); };
+        }}},
+      {"tetgen",
+       {"the TetGen program, switches -pYq1.4Q (keeps the surface with Y)",
+        [](const Params& p) -> VolumeStage {
+          TetgenOptions o;
+          o.switches = p.get_string("switches", o.switches);
+          // A bare name is looked up on PATH; a path is taken from the config's folder.
+          o.binary = p.get_string("binary", o.binary);
+          if (o.binary.find('/') != std::string::npos) o.binary = in_base_dir(p, o.binary).string();
+          p.reject_unknown("tetgen");
+          try {
+            check_tetgen_switches(o.switches);
+          } catch (const std::invalid_argument& e) {
+            throw ConfigError(p.where("switches") + ": " + e.what());
+          }
+          try {
+            tetgen_program(o.binary);
+          } catch (const std::runtime_error& e) {
+            throw ConfigError(p.where("binary") + ": " + e.what());
+          }
+          return [o](const TriangleSoup& s) { return mesh_tetgen(s, o); };
         }}},
   };
   return kMeshers;
