@@ -95,12 +95,71 @@ TEST(Experiment, ErrorsNameTheFileAndLine) {
        "tetgen_switches.toml:5: mesh_tetgen: switches \"pYq1.4\": must start with '-'"},
       {"tetgen_binary.toml", "[source]\nstrategy = \"box\"\n[mesher]\nstrategy = \"tetgen\"\nbinary = \"no-such-tetgen\"\n",
        "tetgen_binary.toml:5: mesh_tetgen: the TetGen program 'no-such-tetgen' was not found on PATH"},
+      // [[mesher]]: labels distinct, no sweeps, tables only, each checked like [mesher].
+      {"mesher_labels.toml", "[source]\nstrategy = \"box\"\n[[mesher]]\nstrategy = \"aft\"\n[[mesher]]\nstrategy = \"aft\"\ncoarsening = 1.2\n",
+       "mesher_labels.toml:5: two [[mesher]] tables are labelled 'aft'"},
+      {"mesher_sweep.toml", "[source]\nstrategy = \"box\"\n[[mesher]]\nstrategy = \"aft\"\ncoarsening = [1.0, 1.2]\n",
+       "mesher_sweep.toml:5: 'coarsening' cannot be a sweep in [[mesher]]"},
+      {"mesher_no_strategy.toml", "[source]\nstrategy = \"box\"\n[[mesher]]\nstrategy = \"aft\"\n[[mesher]]\nlabel = \"x\"\n",
+       "mesher_no_strategy.toml:5: [[mesher]] needs a 'strategy'"},
+      {"mesher_bad_label.toml", "[source]\nstrategy = \"box\"\n[[mesher]]\nstrategy = \"aft\"\nlabel = 3\n",
+       "mesher_bad_label.toml:5: 'label' must be a non-empty string"},
+      {"mesher_key_in_array.toml", "[source]\nstrategy = \"box\"\n[[mesher]]\nstrategy = \"aft\"\n[[mesher]]\nstrategy = \"netgen\"\nlabel = \"ng\"\ngrading = -1.0\n",
+       "mesher_key_in_array.toml:8: 'grading' must be in [0, 1]"},
+      {"mesher_not_tables.toml", "mesher = [1, 2]\n[source]\nstrategy = \"box\"\n",
+       "mesher_not_tables.toml:1: 'mesher' must be a table or an array of tables"},
+      {"label_in_single.toml", "[source]\nstrategy = \"box\"\n[mesher]\nstrategy = \"aft\"\nlabel = \"a\"\n",
+       "label_in_single.toml:5: unknown key 'label' for strategy 'aft'"},
   };
   for (const Case& c : cases) {
     const std::string err = error_of(write_config(c.file, c.text));
     EXPECT_NE(err.find(c.expect), std::string::npos) << c.file << ": got \"" << err << "\"";
   }
   EXPECT_NE(error_of("/nonexistent/x.toml").find("cannot open"), std::string::npos);
+}
+
+TEST(Experiment, SeveralMeshersRunSideBySide) {
+  const Experiment e = load_experiment(write_config("several.toml", R"toml(name = "several"
+[source]
+strategy = "box"
+n = [2, 3]
+[[mesher]]
+strategy = "aft"
+coarsening = 1.2
+[[mesher]]
+label = "hxt"
+strategy = "gmsh-hxt"
+[[mesher]]
+strategy = "netgen"
+[[mesher]]
+strategy = "tetgen"
+)toml"));
+  ASSERT_EQ(e.points.size(), 8u);
+  EXPECT_EQ(e.sweep_keys, (std::vector<std::string>{"source.n", "mesher"}));
+  // The meshers vary fastest: each source point's rows are side by side.
+  EXPECT_EQ(e.points[0].label(), "n=2 mesher=aft");
+  EXPECT_EQ(e.points[1].label(), "n=2 mesher=hxt");
+  EXPECT_EQ(e.points[1].mesher_name, "gmsh-hxt");
+  EXPECT_EQ(e.points[3].label(), "n=2 mesher=tetgen");
+  EXPECT_EQ(e.points[4].label(), "n=3 mesher=aft");
+  const auto records = run_experiment(e, {});
+  ASSERT_EQ(records.size(), 8u);
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    EXPECT_TRUE(records[i].valid) << e.points[i].label() << ": " << records[i].first_problem;
+    EXPECT_TRUE(records[i].surface_kept) << e.points[i].label();
+    EXPECT_EQ(records[i].leftover_faces, 0u) << e.points[i].label();
+    EXPECT_EQ(records[i].volume_fraction, 1.0) << e.points[i].label();
+  }
+  const fs::path out = fs::temp_directory_path() / "tetfront-test-results-several";
+  fs::remove_all(out);
+  write_results(e, records, out);
+  std::ifstream md(out / "table.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("Meshers `aft`, hxt (`gmsh-hxt`), `netgen`, `tetgen` on source `box`"),
+            std::string::npos);
+  EXPECT_NE(text.find("| n | mesher | N_F |"), std::string::npos);
+  EXPECT_NE(text.find("| time/N_T (us) | tets/s |"), std::string::npos);
+  EXPECT_NE(text.find("| 3 | hxt | 108 |"), std::string::npos);
 }
 
 TEST(Experiment, SpreadIsMedianAndExtremes) {

@@ -25,26 +25,30 @@ ParamValue scalar(const toml::node& n, const std::string& where, const std::stri
 }
 
 struct StageTable {
-  std::string strategy, where;
+  std::string strategy, where, label;
   std::vector<std::pair<std::string, std::vector<std::pair<ParamValue, std::string>>>> keys;
 };
 
-StageTable read_stage(const std::filesystem::path& file, const toml::table& root, const char* name,
-                      const std::string& default_strategy = "") {
-  const toml::node* node = root.get(name);
-  if (!node)
-    throw ConfigError(file.string() + ": missing table [" + name + "] (with a 'strategy' key)");
-  const toml::table* t = node->as_table();
-  if (!t) throw ConfigError(at(file, node->source()) + ": '" + name + "' must be a table");
+/// One stage's table. `name` is how errors call it ("[mesher]", "[[mesher]]"); with
+/// `labelled`, a string 'label' is read too (default: the strategy).
+StageTable read_stage_table(const std::filesystem::path& file, const toml::table& t,
+                            const std::string& name, const std::string& default_strategy,
+                            bool labelled) {
   StageTable st;
   st.strategy = default_strategy;
-  st.where = at(file, t->source());
-  for (const auto& [k, v] : *t) {
+  st.where = at(file, t.source());
+  for (const auto& [k, v] : t) {
     const std::string key(k.str());
     const std::string where = at(file, v.source());
     if (key == "strategy") {
       if (!v.is_string()) throw ConfigError(where + ": 'strategy' must be a string");
       st.strategy = v.as_string()->get();
+      continue;
+    }
+    if (labelled && key == "label") {
+      if (!v.is_string() || v.as_string()->get().empty())
+        throw ConfigError(where + ": 'label' must be a non-empty string");
+      st.label = v.as_string()->get();
       continue;
     }
     std::vector<std::pair<ParamValue, std::string>> values;
@@ -56,8 +60,46 @@ StageTable read_stage(const std::filesystem::path& file, const toml::table& root
     }
     st.keys.emplace_back(key, std::move(values));
   }
-  if (st.strategy.empty()) throw ConfigError(st.where + ": [" + name + "] needs a 'strategy'");
+  if (st.strategy.empty()) throw ConfigError(st.where + ": " + name + " needs a 'strategy'");
+  if (st.label.empty()) st.label = st.strategy;
   return st;
+}
+
+StageTable read_stage(const std::filesystem::path& file, const toml::table& root, const char* name,
+                      const std::string& default_strategy = "") {
+  const toml::node* node = root.get(name);
+  if (!node)
+    throw ConfigError(file.string() + ": missing table [" + name + "] (with a 'strategy' key)");
+  const toml::table* t = node->as_table();
+  if (!t) throw ConfigError(at(file, node->source()) + ": '" + name + "' must be a table");
+  return read_stage_table(file, *t, "[" + std::string(name) + "]", default_strategy, false);
+}
+
+/// The mesher stages: one [mesher] table, or an array of [[mesher]] tables, each with a distinct
+/// label, whose parameters cannot be swept (the rows of different meshers would not share the
+/// swept columns).
+std::vector<StageTable> read_meshers(const std::filesystem::path& file, const toml::table& root) {
+  const toml::node* node = root.get("mesher");
+  if (!node || !node->is_array()) return {read_stage(file, root, "mesher")};
+  const toml::array& a = *node->as_array();
+  if (a.empty()) throw ConfigError(at(file, node->source()) + ": [[mesher]] needs at least one table");
+  std::vector<StageTable> out;
+  for (const auto& e : a) {
+    const toml::table* t = e.as_table();
+    if (!t)
+      throw ConfigError(at(file, e.source()) + ": 'mesher' must be a table or an array of tables ([[mesher]])");
+    StageTable st = read_stage_table(file, *t, "[[mesher]]", "", true);
+    for (const auto& [key, values] : st.keys)
+      if (values.size() > 1)
+        throw ConfigError(values[1].second + ": '" + key +
+                          "' cannot be a sweep in [[mesher]] (sweep the source; or give each value its own [[mesher]] with a label)");
+    for (const StageTable& other : out)
+      if (other.label == st.label)
+        throw ConfigError(st.where + ": two [[mesher]] tables are labelled '" + st.label +
+                          "' (give each a distinct 'label')");
+    out.push_back(std::move(st));
+  }
+  return out;
 }
 
 
@@ -204,54 +246,69 @@ Experiment load_experiment(const std::filesystem::path& file) {
       e.reference = read_reference(file, v);
     } else if (key != "source" && key != "mesher") {
       throw ConfigError(where + ": unknown key '" + key +
-                        "' (expected name, description, repeats, stat_columns, [source], [mesher], "
-                        "[reference])");
+                        "' (expected name, description, repeats, stat_columns, [source], [mesher] "
+                        "or [[mesher]], [reference])");
     }
   }
-  const StageTable stages[2] = {read_stage(file, root, "source"), read_stage(file, root, "mesher")};
-  const char* prefix[2] = {"source.", "mesher."};
+  const StageTable source = read_stage(file, root, "source");
+  const std::vector<StageTable> meshers = read_meshers(file, root);
+  const bool several = meshers.size() > 1;
   const std::string base_dir = file.parent_path().string();
 
-  // The cartesian product of all swept keys, in order of appearance.
+  // The cartesian product of all swept keys, in order of appearance (the first varies fastest;
+  // the source's, then the single mesher's). With several meshers, every point of the product
+  // runs each of them in turn, and the label is a column of its own, "mesher".
   struct Dim {
-    int stage;
+    const StageTable* stage;
     std::size_t key;
   };
   std::vector<Dim> dims;
-  for (int s = 0; s < 2; ++s)
-    for (std::size_t k = 0; k < stages[s].keys.size(); ++k)
-      if (stages[s].keys[k].second.size() > 1) {
-        dims.push_back({s, k});
-        e.sweep_keys.push_back(prefix[s] + stages[s].keys[k].first);
+  auto add_dims = [&](const StageTable& st, const char* prefix) {
+    for (std::size_t k = 0; k < st.keys.size(); ++k)
+      if (st.keys[k].second.size() > 1) {
+        dims.push_back({&st, k});
+        e.sweep_keys.push_back(prefix + st.keys[k].first);
       }
+  };
+  add_dims(source, "source.");
+  if (!several) add_dims(meshers.front(), "mesher.");
+  if (several) e.sweep_keys.push_back("mesher");
+
   std::vector<std::size_t> choice(dims.size(), 0);
   for (;;) {
-    RunPoint p;
-    Params params[2] = {Params(stages[0].where), Params(stages[1].where)};
-    for (int s = 0; s < 2; ++s) {
-      params[s].set_base_dir(base_dir);
-      for (std::size_t k = 0; k < stages[s].keys.size(); ++k) {
-        const auto& [key, values] = stages[s].keys[k];
-        std::size_t pick = 0;
-        for (std::size_t d = 0; d < dims.size(); ++d)
-          if (dims[d].stage == s && dims[d].key == k) pick = choice[d];
-        params[s].set(key, values[pick].first, values[pick].second);
-        if (values.size() > 1) {
-          // A swept file is shown by its name: the folders are the same for all of them.
-          std::string shown = to_string(values[pick].first);
-          if (key == "path") shown = std::filesystem::path(shown).filename().string();
-          p.sweep.emplace_back(prefix[s] + key, shown);
+    for (const StageTable& mesher : meshers) {
+      RunPoint p;
+      auto params_of = [&](const StageTable& st, const char* prefix) {
+        Params params(st.where);
+        params.set_base_dir(base_dir);
+        for (std::size_t k = 0; k < st.keys.size(); ++k) {
+          const auto& [key, values] = st.keys[k];
+          std::size_t pick = 0;
+          for (std::size_t d = 0; d < dims.size(); ++d)
+            if (dims[d].stage == &st && dims[d].key == k) pick = choice[d];
+          params.set(key, values[pick].first, values[pick].second);
+          if (values.size() > 1) {
+            // A swept file is shown by its name: the folders are the same for all of them.
+            std::string shown = to_string(values[pick].first);
+            if (key == "path") shown = std::filesystem::path(shown).filename().string();
+            p.sweep.emplace_back(prefix + key, shown);
+          }
         }
-      }
+        return params;
+      };
+      const Params source_params = params_of(source, "source.");
+      const Params mesher_params = params_of(mesher, "mesher.");
+      if (several) p.sweep.emplace_back("mesher", mesher.label);
+      p.source_name = source.strategy;
+      p.mesher_name = mesher.strategy;
+      p.mesher_label = mesher.label;
+      p.source = make_source(source.strategy, source_params, source.where);
+      p.mesher = make_volume_mesher(mesher.strategy, mesher_params, mesher.where);
+      e.points.push_back(std::move(p));
     }
-    p.source_name = stages[0].strategy;
-    p.mesher_name = stages[1].strategy;
-    p.source = make_source(stages[0].strategy, params[0], stages[0].where);
-    p.mesher = make_volume_mesher(stages[1].strategy, params[1], stages[1].where);
-    e.points.push_back(std::move(p));
     std::size_t d = 0;
     for (; d < dims.size(); ++d) {
-      if (++choice[d] < stages[dims[d].stage].keys[dims[d].key].second.size()) break;
+      if (++choice[d] < dims[d].stage->keys[dims[d].key].second.size()) break;
       choice[d] = 0;
     }
     if (d == dims.size()) break;

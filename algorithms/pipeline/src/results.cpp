@@ -2,6 +2,7 @@
 
 #include <sys/utsname.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -88,15 +89,24 @@ std::vector<std::filesystem::path> write_results(const Experiment& e,
   std::vector<std::string> heads = e.sweep_keys;
   for (auto& h : heads) h = h.substr(h.find('.') + 1);
   const std::vector<std::string> cols = {"N_F", "N_V", "N_T", "time (s)", "spread (s)",
-                                         "time/N_T (us)", "volume fraction", "leftover faces",
+                                         "time/N_T (us)", "tets/s", "volume fraction", "leftover faces",
                                          "q_min"};
 
   // Markdown.
   write_file_atomically(dir / "table.md", [&](std::ostream& md) {
     md << "# " << e.name << "\n\n";
     if (!e.description.empty()) md << e.description << "\n\n";
-    md << "Mesher `" << (e.points.empty() ? "" : e.points.front().mesher_name) << "` on source `"
-       << (e.points.empty() ? "" : e.points.front().source_name) << "`; time is the median of "
+    std::vector<std::string> meshers;  // distinct, in order of appearance
+    for (const RunPoint& p : e.points) {
+      const std::string m = p.mesher_label == p.mesher_name || p.mesher_label.empty()
+                                ? "`" + p.mesher_name + "`"
+                                : p.mesher_label + " (`" + p.mesher_name + "`)";
+      if (std::find(meshers.begin(), meshers.end(), m) == meshers.end()) meshers.push_back(m);
+    }
+    md << (meshers.size() > 1 ? "Meshers " : "Mesher ");
+    for (std::size_t i = 0; i < meshers.size(); ++i) md << (i ? ", " : "") << meshers[i];
+    md << " on source `" << (e.points.empty() ? "" : e.points.front().source_name)
+       << "`; time is the median of "
        << e.repeats << " run" << (e.repeats > 1 ? "s" : "") << ", spread is min-max.\n\n|";
     for (const auto& h : heads) md << " " << h << " |";
     for (const auto& c : cols) md << " " << c << " |";
@@ -114,6 +124,7 @@ std::vector<std::filesystem::path> write_results(const Experiment& e,
       md << " " << r.n_faces << " | " << r.n_vertices << " | " << r.n_tets << " | " << fmt(s.median)
          << " | " << fmt(s.min) << "-" << fmt(s.max) << " | "
          << (r.n_tets ? fmt(1e6 * s.median / double(r.n_tets)) : "-") << " | "
+         << (r.n_tets && s.median > 0 ? fmt(double(r.n_tets) / s.median, 3) : "-") << " | "
          << fmt(r.volume_fraction, 8) << " | " << r.leftover_faces << " | " << fmt(r.quality.q_min)
          << " |";
       for (const auto& c : e.stat_columns) {
@@ -159,7 +170,7 @@ std::vector<std::filesystem::path> write_results(const Experiment& e,
   write_file_atomically(dir / "table.csv", [&](std::ostream& csv) {
     csv << std::setprecision(17);
     for (const auto& h : heads) csv << h << ",";
-    csv << "N_F,N_V,N_T,time_median_s,time_min_s,time_max_s,time_per_tet_s,volume_fraction,"
+    csv << "N_F,N_V,N_T,time_median_s,time_min_s,time_max_s,time_per_tet_s,tets_per_s,volume_fraction,"
            "leftover_faces,q_min,q_mean";
     for (const auto& c : e.stat_columns) csv << "," << c;
     for (const char* h : kHistogramHeads) csv << "," << h;
@@ -170,6 +181,7 @@ std::vector<std::filesystem::path> write_results(const Experiment& e,
       for (const auto& [k, v] : e.points[i].sweep) csv << v << ",";
       csv << r.n_faces << "," << r.n_vertices << "," << r.n_tets << "," << s.median << "," << s.min
           << "," << s.max << "," << (r.n_tets ? s.median / double(r.n_tets) : 0.0) << ","
+          << (r.n_tets && s.median > 0 ? double(r.n_tets) / s.median : 0.0) << ","
           << r.volume_fraction << "," << r.leftover_faces << "," << r.quality.q_min << ","
           << r.quality.q_mean;
       for (const auto& c : e.stat_columns) {

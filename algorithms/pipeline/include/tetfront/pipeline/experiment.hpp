@@ -11,6 +11,13 @@
 //   strategy = "cgal-mesh3"
 //   cell_size = 0.2
 //   stat_columns = ["repairs"]  # (top level) mesher statistics shown as extra columns
+// or, to run several meshers side by side on every source point (their parameters cannot be
+// swept; the label, default the strategy, is a column "mesher" in the tables):
+//   [[mesher]]
+//   strategy = "aft"
+//   [[mesher]]
+//   label = "cgal"
+//   strategy = "cgal-mesh3"
 //   [reference]                 # another package's published numbers, set beside ours
 //   title = "the paper's Table 1"
 //   columns = ["N_F", "N_T", "time/N_T (us)"]
@@ -34,6 +41,7 @@ namespace tetfront {
 struct RunPoint {
   std::vector<std::pair<std::string, std::string>> sweep;  ///< ("source.n", "8"), ...
   std::string source_name, mesher_name;
+  std::string mesher_label;  ///< the [[mesher]] label (default: the strategy)
   SourceStage source;
   VolumeStage mesher;
   std::string label() const;  ///< "n=8" or "base" without sweep
