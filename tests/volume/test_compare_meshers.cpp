@@ -37,7 +37,8 @@ std::vector<Named> meshers() {
   GmshOptions delaunay, hxt;
   hxt.algorithm = GmshOptions::Algorithm::Hxt;
   return {
-      {"gmsh-delaunay", "gmsh_time_s", [delaunay](const TriangleSoup& s) { return mesh_gmsh(s, delaunay); }},
+      {"gmsh-delaunay", "gmsh_time_s",
+       [delaunay](const TriangleSoup& s) { return mesh_gmsh(s, delaunay); }},
       {"gmsh-hxt", "gmsh_time_s", [hxt](const TriangleSoup& s) { return mesh_gmsh(s, hxt); }},
       {"netgen", "netgen_time_s", [](const TriangleSoup& s) { return mesh_netgen(s, {}); }},
       {"tetgen", "tetgen_time_s", [](const TriangleSoup& s) { return mesh_tetgen(s, {}); }},
@@ -177,7 +178,8 @@ TEST(CompareMeshers, TetgenErrorsAreClear) {
   const TriangleSoup box = make_box(2);
   TetgenOptions o;
   o.binary = "/nonexistent/tetgen";
-  EXPECT_NE(error_of([&] { mesh_tetgen(box, o); }).find("'/nonexistent/tetgen' does not exist or is not executable"),
+  EXPECT_NE(error_of([&] { mesh_tetgen(box, o); })
+                .find("'/nonexistent/tetgen' does not exist or is not executable"),
             std::string::npos);
   o.binary = "no-such-tetgen-program";
   EXPECT_NE(error_of([&] { mesh_tetgen(box, o); }).find("not found on PATH"), std::string::npos);

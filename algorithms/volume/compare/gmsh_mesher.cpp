@@ -4,9 +4,9 @@
 // user's gmshrc cannot change the result); add one discrete surface holding the input's nodes
 // (tags 1..N, in input order) and triangles, a surface loop on it and a volume in the loop
 // (built-in kernel), synchronise, generate(3); read back every node and every 4-node tet; finalise.
-// The output nodes are matched to the input's by their exact coordinates (Gmsh keeps the
-// boundary nodes, but renumbers nodes after meshing, so tags are not trusted), tets oriented with
-// the exact orient3d, and whether the surface was kept is checked, not assumed (common.hpp).
+// The output nodes are matched to the input's by their exact coordinates (in our runs Gmsh kept
+// the input's tags, but Mesh.Renumber, on by default, allows it to renumber), tets are oriented
+// with the exact orient3d, and whether the surface was kept is checked, not assumed (common.hpp).
 //
 // Traps:
 // - Gmsh is a process-wide singleton, not reentrant: a mutex serialises the calls, and each call
@@ -14,9 +14,13 @@
 // - One thread (General.NumThreads = 1, Mesh.MaxNumThreads3D = 1): with 2 threads HXT left
 //   duplicated vertices (cracks) on a small cube in most runs; one thread is also deterministic.
 // - Initialising turns General.Terminal on; it is set again right after (off unless verbose).
-// - Errors: initialising sets General.AbortOnError = 2, so a failing API call throws (in 4.8 not
-//   always a std::exception); the message is taken from gmsh::logger::getLastError. A run that
-//   "succeeds" without tets (Gmsh sometimes only logs the failure) is an error too.
+// - Errors: initialising sets General.AbortOnError = 2, so a failing API call throws; whatever
+//   it throws is caught and the message taken from gmsh::logger::getLastError. A run without
+//   tets is an error too.
+// - HXT is not deterministic across calls in one process: on box(5), five consecutive calls gave
+//   170, 172, 169, 170 and 173 vertices (the same five in every process), with one thread and
+//   HXT's "reproducible" flag, which Gmsh sets. Some state survives gmsh::finalize() (not libc's
+//   rand(): seeding it changes nothing). Gmsh's Delaunay is deterministic.
 // - Debian's Gmsh 4.8 has no Netgen and no MMG: Mesh.Algorithm3D = 4 (Frontal) and
 //   Mesh.OptimizeNetgen are not offered.
 // - The size of the new tets comes from the surface (Gmsh's mesh size at the boundary nodes,

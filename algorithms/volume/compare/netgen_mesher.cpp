@@ -87,7 +87,9 @@ class NetgenSession {
 
 VolumeResult mesh_netgen(const TriangleSoup& surface, const NetgenOptions& o) {
   compare::check_closed_outward(surface, kWho);
-  auto bad = [](const std::string& why) { throw std::invalid_argument(std::string(kWho) + ": " + why); };
+  auto bad = [](const std::string& why) {
+    throw std::invalid_argument(std::string(kWho) + ": " + why);
+  };
   if (!(o.maxh >= 0) || !std::isfinite(o.maxh)) bad("maxh must be >= 0 (0: from the input)");
   if (!(o.fineness >= 0 && o.fineness <= 1)) bad("fineness must be in [0, 1]");
   if (!(o.grading >= 0 && o.grading <= 1)) bad("grading must be in [0, 1]");
@@ -123,11 +125,13 @@ VolumeResult mesh_netgen(const TriangleSoup& surface, const NetgenOptions& o) {
     } catch (const std::exception& e) {
       throw std::runtime_error(std::string(kWho) + ": Ng_GenerateVolumeMesh failed: " + e.what());
     } catch (...) {
-      throw std::runtime_error(std::string(kWho) + ": Ng_GenerateVolumeMesh failed (unknown exception)");
+      throw std::runtime_error(std::string(kWho) +
+                               ": Ng_GenerateVolumeMesh failed (unknown exception)");
     }
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (result != nglib::NG_OK)
-      throw std::runtime_error(std::string(kWho) + ": Ng_GenerateVolumeMesh: " + result_name(result));
+      throw std::runtime_error(std::string(kWho) + ": Ng_GenerateVolumeMesh: " +
+                               result_name(result));
 
     const int np = nglib::Ng_GetNP(mesh), ne = nglib::Ng_GetNE(mesh);
     if (ne <= 0) throw std::runtime_error(std::string(kWho) + ": Netgen produced no tets");

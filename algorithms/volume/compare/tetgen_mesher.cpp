@@ -51,7 +51,9 @@ namespace {
 namespace fs = std::filesystem;
 constexpr const char* kWho = "mesh_tetgen";
 
-[[noreturn]] void fail(const std::string& why) { throw std::runtime_error(std::string(kWho) + ": " + why); }
+[[noreturn]] void fail(const std::string& why) {
+  throw std::runtime_error(std::string(kWho) + ": " + why);
+}
 
 /// `name` if it has a slash (checked to be executable), else the first executable of that name
 /// on PATH; empty if none.
@@ -193,7 +195,8 @@ compare::ForeignMesh read_output(const fs::path& node_file, const fs::path& ele_
     std::array<std::uint32_t, 4> tet;
     for (int k = 0; k < 4; ++k) {
       const long idx = long(v[1 + k]) - first;
-      if (idx < 0 || std::size_t(idx) >= np) fail(eles.where() + ": a tet refers to a missing point");
+      if (idx < 0 || std::size_t(idx) >= np)
+        fail(eles.where() + ": a tet refers to a missing point");
       tet[k] = std::uint32_t(idx);
     }
     out.tets.push_back(tet);
