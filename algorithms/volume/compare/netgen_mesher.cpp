@@ -41,6 +41,17 @@ namespace netgen {
 extern int printmessage_importance;  // libmesh.so: messages of higher importance are printed
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+// LeakSanitizer (TETFRONT_SANITIZE builds): Netgen's libraries register their classes for
+// archiving when they are loaded (ngcore::RegisterClassForArchive) and keep the names
+// __cxa_demangle returned (992 bytes in 34 blocks, from realloc), so every program that links
+// nglib "leaks" before main. libstdc++ has no frame pointers, so the fast unwinder's stack ends
+// there and Netgen's frames cannot be named: the suppression is for blocks from realloc, which
+// our C++ code never calls. This file is linked exactly when nglib is (nothing else refers to
+// nglib), so the hook comes with the library it is for.
+extern "C" const char* __lsan_default_suppressions() { return "leak:__interceptor_realloc\n"; }
+#endif
+
 namespace tetfront {
 namespace {
 
