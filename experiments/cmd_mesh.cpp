@@ -27,7 +27,8 @@ int mesh(const Args& args) {
       "mesher,m", po::value(&mesher)->default_value(mesher),
       "volume mesher strategy: aft+delaunay (the AFT, then the Delaunay method on what it left;\n"
       "keeps the surface), aft (alone; may leave a front), delaunay (alone), cgal-mesh3\n"
-      "(remeshes the surface)")(
+      "(remeshes the surface), or the comparison meshers that keep it: gmsh-delaunay, gmsh-hxt,\n"
+      "netgen, tetgen")(
       "config,c", po::value(&config), "TOML file with a [mesher] table of options")(
       "coarsening,k", po::value(&coarsening), "aft, aft+delaunay: the coarsening factor k >= 1")(
       "leftover", po::value(&leftover),
