@@ -40,3 +40,24 @@ add_executable(spatial_tests spatial/test_face_octree.cpp)
 target_include_directories(spatial_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(spatial_tests PRIVATE tetfront_spatial GTest::gtest_main)
 gtest_discover_tests(spatial_tests DISCOVERY_TIMEOUT 120)
+
+# The model corpus: every valid model that scripts/fetch-corpus downloaded from Debian's archive,
+# meshed with aft+delaunay and checked by scripts/check-mesh.py (see results/corpus/README.md).
+# Off by default, so that the default suite needs no download and stays quick; with
+# -DTETFRONT_CORPUS=ON the test `corpus` runs scripts/corpus-test on the corpus in
+# TETFRONT_CORPUS_DIR (empty: the script's default, ~/.cache/tetfront/corpus). A corpus that was
+# never fetched fails the test with a message to run scripts/fetch-corpus; it is not skipped.
+# Results go to the build folder, not to the committed results/corpus/.
+option(TETFRONT_CORPUS "Register the ctest test 'corpus' (needs scripts/fetch-corpus first)" OFF)
+set(TETFRONT_CORPUS_DIR "" CACHE PATH "The corpus folder of scripts/fetch-corpus (empty: its default)")
+if(TETFRONT_CORPUS)
+  set(_corpus_args --quiet --out ${CMAKE_BINARY_DIR}/test-results/corpus/corpus.tsv)
+  if(TETFRONT_CORPUS_DIR)
+    list(APPEND _corpus_args ${TETFRONT_CORPUS_DIR})
+  endif()
+  add_test(NAME corpus COMMAND ${PROJECT_SOURCE_DIR}/scripts/corpus-test ${_corpus_args})
+  # The binary of this build, whatever TETFRONT says in the caller's environment. One model at a
+  # time, alone: the timeouts per model assume a machine that is not also running other tests.
+  set_tests_properties(corpus PROPERTIES ENVIRONMENT "TETFRONT=$<TARGET_FILE:tetfront>"
+                                         RUN_SERIAL TRUE TIMEOUT 3600)
+endif()
