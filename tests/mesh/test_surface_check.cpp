@@ -139,6 +139,16 @@ TEST(SurfaceCheck, NestedBoxesWithInwardInnerBoxAreValid) {
   EXPECT_NEAR(r.enclosed_volume, 27.0 - 1.0, 1e-12);
 }
 
+TEST(SurfaceCheck, NoTrianglesIsNoVolume) {
+  TriangleSoup points_only;
+  points_only.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  const SurfaceReport r = check_surface(points_only);
+  EXPECT_FALSE(r.valid());
+  ASSERT_FALSE(r.problems.empty());
+  EXPECT_EQ(r.problems[0].kind, SurfaceProblem::Kind::InwardOrientation);
+  EXPECT_FALSE(check_surface(TriangleSoup{}).valid());
+}
+
 TEST(SurfaceCheck, NamesAreDistinct) {
   std::set<std::string> names;
   for (int k = 0; k <= static_cast<int>(Kind::InwardOrientation); ++k)

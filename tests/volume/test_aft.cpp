@@ -192,3 +192,23 @@ TEST(Aft, RejectsBadOptions) {
 
 }  // namespace
 }  // namespace tetfront
+
+namespace tetfront {
+namespace {
+
+TEST(Aft, WorkBudgetStopsWithACertifiedPartialMesh) {
+  const TriangleSoup s = make_box(30);  // 10,800 faces: some 30,000 tets unbounded
+  AftOptions o;
+  o.max_tets_per_face = 1e-9;  // the floor of the budget: 10^4 tets
+  o.repairs = 0;
+  const Outcome x = mesh(s, o);
+  EXPECT_TRUE(x.c.valid) << (x.c.problems.empty() ? "" : x.c.problems.front());
+  EXPECT_EQ(x.r.stats.at("over_budget"), 1);
+  EXPECT_GT(x.r.leftover.triangles.size(), 0u);
+  EXPECT_LE(x.r.mesh.tets.size(), 10001u);
+  const Outcome free = mesh(s, AftOptions{});
+  EXPECT_EQ(free.r.stats.at("over_budget"), 0);
+}
+
+}  // namespace
+}  // namespace tetfront

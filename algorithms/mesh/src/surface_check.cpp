@@ -461,7 +461,12 @@ double check_volume(Context& c, const Topology& topo) {
   std::vector<std::uint32_t> ts;
   for (std::uint32_t t = 0; t < c.s.triangles.size(); ++t)
     if (c.valid[t]) ts.push_back(t);
-  if (ts.empty()) return 0;  // nothing to mesh, nothing to orient
+  if (ts.empty()) {  // nothing to mesh: a point set, or a file without faces
+    if (c.problems.keep(Kind::InwardOrientation))
+      c.problems.add(Kind::InwardOrientation, {}, {}, Point3{0, 0, 0},
+                     "the surface has no triangles: it encloses no volume to mesh");
+    return 0;
+  }
   // A vertex of the surface as the apex of every tet: terms stay small for a surface far from
   // the origin, and the tets on its own triangles vanish.
   const Point3 apex = c.s.point(c.s.triangles[ts.front()].v[0]);

@@ -91,6 +91,7 @@ AftOptions aft_options(const Params& p) {
   o.size_smoothing = non_negative(p, "size_smoothing", o.size_smoothing);
   o.max_repair_layers = int_in(p, "max_repair_layers", o.max_repair_layers, 0, 100);
   o.star_faces = int_in(p, "star_faces", o.star_faces, 0, 1000000);
+  o.max_tets_per_face = non_negative(p, "max_tets_per_face", o.max_tets_per_face);
   o.profile = p.get_bool("profile", false);
   return o;
 }

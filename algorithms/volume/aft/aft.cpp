@@ -49,6 +49,7 @@ struct Stats {
   std::size_t rejected_orientation = 0, rejected_quality = 0, rejected_intersection = 0,
               rejected_inverted_face = 0, rejected_front_dihedral = 0, visited = 0;
   std::size_t near_faces = 0, conflict_tests = 0, repairs = 0, tets_removed = 0, stars = 0;
+  bool over_budget = false;
   std::size_t left_by_advance = 0;  ///< the front the first advancing stage left (the paper's)
   double t_octree = 0, t_intersection = 0, t_update = 0, t_total = 0;
 };
@@ -79,6 +80,10 @@ class Aft {
       input_boundary_.push_back({{t.v[0].value, t.v[1].value, t.v[2].value}, t.label});
     }
     input_points_ = points_.size();
+    if (o_.max_tets_per_face > 0)
+      budget_ = static_cast<std::size_t>(o_.max_tets_per_face * static_cast<double>(input_boundary_.size())) + 10000;
+    // Conflict tests: some 70 per input face on the cube fronts, 250 on small structured boxes.
+    test_budget_ = 10 * budget_ + 10'000'000;
     min_cos_dihedral_ = std::cos(o.min_front_dihedral_deg * std::numbers::pi / 180);
     // rho: the shortest input edge. No new point comes closer than rho to a front point, so the
     // smallest vertex distance never decreases and the method ends (the paper's Section 2.1).
@@ -101,7 +106,7 @@ class Aft {
     // from the start). Each cycle that does not shrink the leftover takes a wider layer.
     std::size_t best = front_.alive();
     int layers = 0;
-    for (int cycle = 0; cycle < o_.repairs && front_.alive() > 0; ++cycle) {
+    for (int cycle = 0; cycle < o_.repairs && front_.alive() > 0 && !stats_.over_budget; ++cycle) {
       ++stats_.repairs;
       remove_tets_around_front(layers);
       if (cycle >= o_.strict_repairs) floor_ = o_.min_quality;
@@ -264,6 +269,11 @@ class Aft {
         continue;
       }
       ++stats_.steps;
+      if (budget_ > 0 && (mesh_.tets.size() - stats_.tets_removed > budget_ ||
+                          stats_.conflict_tests > test_budget_)) {
+        stats_.over_budget = true;
+        break;
+      }
       if (advance(f)) {
         ++added_in_round;
       } else {
@@ -689,6 +699,7 @@ class Aft {
     s["tets"] = double(r.mesh.tets.size());
     s["repairs"] = double(stats_.repairs);
     s["tets_removed"] = double(stats_.tets_removed);
+    s["over_budget"] = stats_.over_budget ? 1 : 0;
     s["stars"] = double(stats_.stars);
     s["leftover_before_repairs"] = double(stats_.left_by_advance);
     s["new_points"] = double(stats_.new_points);
@@ -736,6 +747,8 @@ class Aft {
   bool closing_ = false;            ///< the closing stage: more new-point candidates
   std::unordered_map<FaceKey, int, FaceKeyHash> input_label_;  ///< input faces by vertex set
   std::vector<std::pair<std::array<std::uint32_t, 3>, int>> input_boundary_;  ///< in input order
+  std::size_t budget_ = 0;       ///< tets at most (0: no budget)
+  std::size_t test_budget_ = 0;  ///< conflict tests at most (with budget_)
   std::size_t input_points_ = 0;
   std::vector<char> tets_alive_;
   std::vector<std::vector<std::uint32_t>> vertex_tets_;

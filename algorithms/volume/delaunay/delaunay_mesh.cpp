@@ -1032,11 +1032,12 @@ namespace {
 /// region's boundary): the tets kept, and the region's outward boundary.
 void grow_cavity(const TetMesh& mesh, const Front& leftover, int layers, std::vector<bool>& keep,
                  TriangleSoup& cavity) {
-  keep.assign(mesh.tets.size(), true);
+  const bool all = layers >= (1 << 30);  // the whole domain
+  keep.assign(mesh.tets.size(), !all);
   std::vector<bool> on(mesh.points.size(), false);
   for (const Triangle& t : leftover.triangles)
     for (VertexId v : t.v) on[v.index()] = true;
-  for (int l = 0; l < layers; ++l) {
+  for (int l = 0; l < layers && !all; ++l) {
     std::vector<bool> next = on;
     for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
       if (!keep[t]) continue;
@@ -1095,7 +1096,10 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
   VolumeResult best;
   double best_q = -1;
   int first_ok = -1;
-  for (int layers = delaunay.min_layers; layers <= delaunay.max_layers && !whole; ++layers) {
+  // Layer counts min_layers..max_layers, then the whole domain (the Delaunay method alone).
+  constexpr int kWhole = 1 << 30;
+  for (int step = delaunay.min_layers; step <= delaunay.max_layers + 1 && !whole; ++step) {
+    const int layers = step > delaunay.max_layers ? kWhole : step;
     if (first_ok >= 0 && layers > first_ok + delaunay.quality_layers) break;
     std::vector<bool> keep;
     TriangleSoup cavity;

@@ -74,6 +74,11 @@ struct AftOptions {
   /// the face and at the centre of the points around, kept off only by rho.
   bool closing = true;
   int max_rounds = 50;                  ///< per advancing stage
+  /// Work budget: the method stops (leaving the front it has) once it holds more than
+  /// B = max_tets_per_face * N_F + 10^4 tets or has made more than 10 B + 10^7 conflict tests, so
+  /// that a cascade of ever smaller tets (inputs whose face sizes differ by 10^4 and more) or a
+  /// front that cannot advance ends instead of running on (0: no budget). Deterministic.
+  double max_tets_per_face = 200;
   /// Repair cycles when the front is stuck: the tets around the leftover are taken out and the
   /// larger cavity meshed again (0: the plain method, which stops where it is stuck).
   /// Coarsening: a face's h is at least this fraction of the mean h of the front faces that

@@ -40,9 +40,9 @@ struct DelaunayMeshOptions {
   double refine_quality = 0.2;
   std::size_t max_refine_points = 0;  ///< cap on refinement points (0: 4 N_V + 1000)
   /// aft+delaunay: where the cavity the AFT left cannot be meshed with its surface kept, the
-  /// cavity grown by one layer of the AFT's tets after another is tried, up to this many (or
-  /// until it is the whole domain).
-  int max_layers = 16;
+  /// cavity grown by one layer of the AFT's tets after another is tried, up to this many, and
+  /// then the whole domain (the Delaunay method on the input alone).
+  int max_layers = 4;
   int min_layers = 0;  ///< aft+delaunay: layers of AFT tets taken into the cavity from the start
   /// aft+delaunay: a merged mesh with q_min below accept_quality is kept while up to
   /// quality_layers more layers are tried; the best is returned.
