@@ -3,6 +3,7 @@ add_library(tetfront_kernel
   src/predicates.cpp
   src/construction.cpp
   src/measures.cpp
+  src/ear_clipping.cpp
 )
 add_library(tetfront::kernel ALIAS tetfront_kernel)
 target_include_directories(tetfront_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

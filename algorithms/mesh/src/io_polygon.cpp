@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "tetfront/kernel/predicates.hpp"
+#include "tetfront/kernel/ear_clipping.hpp"
 #include "tetfront/mesh/io.hpp"
 
 namespace tetfront::io_detail {
@@ -37,49 +37,12 @@ void triangulate_polygons(const std::filesystem::path& file, const Polygons& p, 
       return axis == 0 ? Point2{q.y, q.z} : axis == 1 ? Point2{q.z, q.x} : Point2{q.x, q.y};
     };
     const Sign sense = along > 0 ? Sign::Positive : Sign::Negative;
-    auto turn = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-      const Sign t = orient2d(proj(a), proj(b), proj(c));
-      return t == Sign::Zero ? 0 : t == sense ? 1 : -1;
-    };
-    auto min_angle = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-      const Point2 q[3] = {proj(a), proj(b), proj(c)};
-      double m = INFINITY;
-      for (int i = 0; i < 3; ++i) {
-        const double ux = q[(i + 1) % 3].x - q[i].x, uy = q[(i + 1) % 3].y - q[i].y;
-        const double wx = q[(i + 2) % 3].x - q[i].x, wy = q[(i + 2) % 3].y - q[i].y;
-        m = std::min(m, std::atan2(std::fabs(ux * wy - uy * wx), ux * wx + uy * wy));
-      }
-      return m;
-    };
-    while (ring.size() > 3) {
-      std::size_t best = ring.size();
-      double best_angle = -1;
-      for (std::size_t i = 0; i < ring.size(); ++i) {
-        const std::uint32_t a = ring[(i + ring.size() - 1) % ring.size()], b = ring[i],
-                            c = ring[(i + 1) % ring.size()];
-        if (turn(a, b, c) <= 0) continue;
-        bool empty = true;
-        for (std::uint32_t x : ring) {
-          if (x == a || x == b || x == c) continue;
-          if (turn(a, b, x) >= 0 && turn(b, c, x) >= 0 && turn(c, a, x) >= 0) {
-            empty = false;
-            break;
-          }
-        }
-        if (!empty) continue;
-        const double angle = min_angle(a, b, c);
-        if (angle > best_angle) best_angle = angle, best = i;
-        if (ring.size() > 64) break;  // large polygons: the first ear (quadratic, not cubic)
-      }
-      if (best == ring.size()) fail("no ear (is it simple and planar enough to project?)");
-      const std::size_t i = best;
-      s.triangles.push_back({{VertexId(ring[(i + ring.size() - 1) % ring.size()]), VertexId(ring[i]),
-                              VertexId(ring[(i + 1) % ring.size()])},
-                             0});
-      ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
-    }
-    if (turn(ring[0], ring[1], ring[2]) <= 0) fail("its last triangle is flat or reversed");
-    s.triangles.push_back({{VertexId(ring[0]), VertexId(ring[1]), VertexId(ring[2])}, 0});
+    std::vector<Point2> flat;
+    for (std::uint32_t v : ring) flat.push_back(proj(v));
+    std::vector<std::array<std::uint32_t, 3>> cut;
+    if (!ear_clip(flat, sense, cut)) fail("no ear (is it simple and planar enough to project?)");
+    for (const auto& t : cut)
+      s.triangles.push_back({{VertexId(ring[t[0]]), VertexId(ring[t[1]]), VertexId(ring[t[2]])}, 0});
   }
 }
 

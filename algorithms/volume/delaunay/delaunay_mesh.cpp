@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "tetfront/kernel/construction.hpp"
+#include "tetfront/kernel/ear_clipping.hpp"
 #include "tetfront/kernel/intersection.hpp"
 #include "tetfront/kernel/measures.hpp"
 #include "tetfront/kernel/predicates.hpp"
@@ -831,43 +832,12 @@ class Conformity {
       }
       if (ok) options.push_back(std::move(cone));
     }
-    std::vector<std::array<u32, 3>> out;
-    // Ear clipping, the ear with the largest smallest angle first (so that thin polygons along
-    // an edge are not cut into needles whose planes the rounding of their points tilts).
-    auto min_angle = [&](u32 a, u32 b, u32 c) {
-      const Point2 p[3] = {proj(a), proj(b), proj(c)};
-      double m = INFINITY;
-      for (int i = 0; i < 3; ++i) {
-        const Point2 &o = p[i], &u = p[(i + 1) % 3], &w = p[(i + 2) % 3];
-        const double ux = u.x - o.x, uy = u.y - o.y, wx = w.x - o.x, wy = w.y - o.y;
-        m = std::min(m, std::atan2(std::fabs(ux * wy - uy * wx), ux * wx + uy * wy));
-      }
-      return m;
-    };
-    while (ring.size() > 3) {
-      std::size_t best = ring.size();
-      double best_angle = -1;
-      for (std::size_t i = 0; i < ring.size(); ++i) {
-        const u32 a = ring[(i + ring.size() - 1) % ring.size()], b = ring[i], c = ring[(i + 1) % ring.size()];
-        if (turn(a, b, c) <= 0) continue;
-        bool empty = true;
-        for (u32 x : ring) {
-          if (x == a || x == b || x == c) continue;
-          if (turn(a, b, x) >= 0 && turn(b, c, x) >= 0 && turn(c, a, x) >= 0) {
-            empty = false;
-            break;
-          }
-        }
-        if (!empty) continue;
-        const double angle = min_angle(a, b, c);
-        if (angle > best_angle) best_angle = angle, best = i;
-      }
-      if (best == ring.size()) return !options.empty();
-      out.push_back({ring[(best + ring.size() - 1) % ring.size()], ring[best], ring[(best + 1) % ring.size()]});
-      ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(best));
-    }
-    if (turn(ring[0], ring[1], ring[2]) <= 0) return !options.empty();
-    out.push_back({ring[0], ring[1], ring[2]});
+    // Ear clipping (best ears first), offered first.
+    std::vector<Point2> flat;
+    for (u32 x : poly) flat.push_back(proj(x));
+    std::vector<std::array<u32, 3>> cut, out;
+    if (!ear_clip(flat, sense, cut)) return !options.empty();
+    for (const auto& t : cut) out.push_back({poly[t[0]], poly[t[1]], poly[t[2]]});
     options.insert(options.begin(), std::move(out));
     return true;
   }
