@@ -31,4 +31,5 @@ target_link_libraries(tetfront_volume PUBLIC tetfront_spatial)
 # The Delaunay tetrahedralization (Bowyer-Watson on the exact kernel) and CGAL's, the reference;
 # the Delaunay method (geometry and boundary conformity recovery) and the AFT + Delaunay pipeline.
 target_sources(tetfront_volume PRIVATE delaunay/delaunay.cpp delaunay/delaunay_cgal.cpp
+                                       delaunay/recovery.cpp delaunay/conformity.cpp
                                        delaunay/delaunay_mesh.cpp)

@@ -1,0 +1,466 @@
+#include "conformity.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <unordered_map>
+#include <unordered_set>
+#include <utility>
+
+#include "tetfront/kernel/ear_clipping.hpp"
+#include "tetfront/kernel/measures.hpp"
+#include "tetfront/kernel/predicates.hpp"
+#include "tetfront/mesh/face_key.hpp"
+
+namespace tetfront::delaunay_detail {
+namespace {
+
+// The point deepest inside the half-spaces n_i . (x - p_i) > 0 (n_i unit normals) within the box
+// |x - origin|_inf <= R: a small linear program (maximise t subject to n_i . (x - p_i) >= t),
+// solved by the dense simplex method with Bland's rule from the feasible start x = origin.
+// Returns the depth t (<= 0 when the half-spaces have no common interior near origin).
+double deepest_point(const std::vector<std::pair<Point3, Point3>>& planes, const Point3& origin,
+                     double R, Point3& out) {
+  const std::size_t m = planes.size() + 6, nv = 7, cols = nv + m + 1;
+  std::vector<double> s(planes.size());
+  double t0 = 0;
+  for (std::size_t i = 0; i < planes.size(); ++i) {
+    const auto& [n, p] = planes[i];
+    s[i] = n.x * (origin.x - p.x) + n.y * (origin.y - p.y) + n.z * (origin.z - p.z);
+    t0 = std::min(t0, s[i]);
+  }
+  // Variables z = (u, w, t') >= 0 with x = origin + u - w, t = t' + t0; slack per row.
+  std::vector<double> T((m + 1) * cols, 0.0);
+  auto at = [&](std::size_t r, std::size_t c) -> double& { return T[r * cols + c]; };
+  for (std::size_t i = 0; i < planes.size(); ++i) {
+    const Point3& n = planes[i].first;
+    const double row[3] = {n.x, n.y, n.z};
+    for (int k = 0; k < 3; ++k) at(i, k) = -row[k], at(i, 3 + k) = row[k];
+    at(i, 6) = 1;
+    at(i, cols - 1) = s[i] - t0;
+  }
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t r1 = planes.size() + 2 * k, r2 = r1 + 1;
+    at(r1, k) = 1, at(r1, 3 + k) = -1, at(r1, cols - 1) = R;
+    at(r2, k) = -1, at(r2, 3 + k) = 1, at(r2, cols - 1) = R;
+  }
+  for (std::size_t r = 0; r < m; ++r) at(r, nv + r) = 1;
+  at(m, 6) = -1;  // maximise t'
+  std::vector<std::size_t> basis(m);
+  for (std::size_t r = 0; r < m; ++r) basis[r] = nv + r;
+  const double eps = 1e-12;
+  for (int it = 0; it < 500; ++it) {
+    std::size_t enter = cols;
+    for (std::size_t c = 0; c + 1 < cols; ++c)
+      if (at(m, c) < -eps) {
+        enter = c;
+        break;
+      }
+    if (enter == cols) break;
+    std::size_t leave = m;
+    double best = INFINITY;
+    for (std::size_t r = 0; r < m; ++r)
+      if (at(r, enter) > eps) {
+        const double ratio = at(r, cols - 1) / at(r, enter);
+        if (ratio < best - 1e-15 || (ratio <= best + 1e-15 && leave < m && basis[r] < basis[leave]))
+          best = ratio, leave = r;
+      }
+    if (leave == m) break;  // unbounded: cannot happen inside the box
+    const double pv = at(leave, enter);
+    for (std::size_t c = 0; c < cols; ++c) at(leave, c) /= pv;
+    for (std::size_t r = 0; r <= m; ++r) {
+      if (r == leave) continue;
+      const double f = at(r, enter);
+      if (f == 0) continue;
+      for (std::size_t c = 0; c < cols; ++c) at(r, c) -= f * at(leave, c);
+    }
+    basis[leave] = enter;
+  }
+  double z[7] = {0, 0, 0, 0, 0, 0, 0};
+  for (std::size_t r = 0; r < m; ++r)
+    if (basis[r] < nv) z[basis[r]] = at(r, cols - 1);
+  out = {origin.x + z[0] - z[3], origin.y + z[1] - z[4], origin.z + z[2] - z[5]};
+  return z[6] + t0;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Stage 3: boundary conformity recovery on the inside tets.
+
+class Conformity {
+ public:
+  Conformity(const Recovery& r, std::vector<std::array<u32, 4>> tets)
+      : r_(r), points_(r.dt().points()), tets_(std::move(tets)) {
+    alive_.assign(tets_.size(), true);
+    vertex_tets_.resize(points_.size());
+    for (u32 t = 0; t < tets_.size(); ++t)
+      for (u32 v : tets_[t]) vertex_tets_[v].push_back(t);
+    for (const auto& t : tets_)
+      for (const auto& l : kTetFaces) ++face_count_[face_key({t[l[0]], t[l[1]], t[l[2]]})];
+    for (const auto& t : tets_)
+      for (const auto& l : kTetFaces) {
+        const std::array<u32, 3> f{t[l[0]], t[l[1]], t[l[2]]};
+        if (face_count_[face_key(f)] == 1) boundary_[face_key(f)] = f;
+      }
+  }
+
+  /// Takes every Steiner point off the surface that can be; returns how many stay on it.
+  /// Points that fail are tried again after the others have moved (their fans change), until
+  /// a pass moves none.
+  std::size_t run() {
+    std::vector<u32> todo;
+    for (Kind k : {Kind::OnEdge, Kind::OnFace})
+      for (u32 v = 0; v < r_.dt().points().size(); ++v)
+        if (r_.kind(v) == k) todo.push_back(v);
+    for (;;) {
+      std::vector<u32> failed;
+      for (u32 v : todo)
+        if (on_boundary(v) && !remove_from_boundary(v)) failed.push_back(v);
+      if (failed.size() == todo.size() || failed.empty()) return failed.size();
+      todo = std::move(failed);
+    }
+  }
+
+  TetMesh mesh(const std::vector<int>& labels) const {
+    TetMesh m;
+    m.points = points_;
+    for (u32 t = 0; t < tets_.size(); ++t)
+      if (alive_[t]) {
+        const auto& T = tets_[t];
+        m.tets.push_back({VertexId(T[0]), VertexId(T[1]), VertexId(T[2]), VertexId(T[3])});
+        m.region.push_back(1);
+      }
+    for (const auto& [key, f] : boundary_) {
+      const u32 g = r_.face_of(base(f[0]), base(f[1]), base(f[2]));
+      m.boundary.push_back({{VertexId(f[0]), VertexId(f[1]), VertexId(f[2])}, g == kNone ? 0 : labels[g]});
+    }
+    return m;
+  }
+
+  std::size_t copies() const { return copy_of_.size(); }
+
+  const ConformityFailures& failures() const { return fails_; }
+
+ private:
+  /// A copy made for a second wedge stands for its original in the recovery's bookkeeping.
+  u32 base(u32 v) const {
+    const auto it = copy_of_.find(v);
+    return it == copy_of_.end() ? v : it->second;
+  }
+
+  bool on_boundary(u32 v) const {
+    for (u32 t : vertex_tets_[v]) {
+      if (!alive_[t]) continue;
+      for (const auto& l : kTetFaces) {
+        const auto& T = tets_[t];
+        const std::array<u32, 3> f{T[l[0]], T[l[1]], T[l[2]]};
+        if ((f[0] == v || f[1] == v || f[2] == v) && boundary_.count(face_key(f))) return true;
+      }
+    }
+    return false;
+  }
+
+  struct Wedge {
+    std::vector<u32> tets;                       // alive tets on the vertex
+    std::vector<std::array<u32, 3>> fan;         // boundary faces on the vertex, outward
+    std::vector<std::array<u32, 3>> new_faces;   // their re-triangulation without the vertex
+  };
+
+  bool remove_from_boundary(u32 v) {
+    // The tets on v in face-connected wedges.
+    std::vector<u32> star;
+    for (u32 t : vertex_tets_[v])
+      if (alive_[t]) star.push_back(t);
+    std::vector<int> wedge_of(star.size(), -1);
+    std::vector<Wedge> wedges;
+    for (std::size_t s = 0; s < star.size(); ++s) {
+      if (wedge_of[s] >= 0) continue;
+      const int w = static_cast<int>(wedges.size());
+      wedges.emplace_back();
+      std::vector<std::size_t> stack{s};
+      wedge_of[s] = w;
+      while (!stack.empty()) {
+        const std::size_t a = stack.back();
+        stack.pop_back();
+        wedges[w].tets.push_back(star[a]);
+        for (std::size_t b = 0; b < star.size(); ++b)
+          if (wedge_of[b] < 0 && shared_vertices(tets_[star[a]], tets_[star[b]]) == 3) {
+            wedge_of[b] = w;
+            stack.push_back(b);
+          }
+      }
+    }
+    for (Wedge& w : wedges)
+      for (u32 t : w.tets)
+        for (const auto& l : kTetFaces) {
+          const auto& T = tets_[t];
+          std::array<u32, 3> f{T[l[0]], T[l[1]], T[l[2]]};
+          if (f[0] != v && f[1] != v && f[2] != v) continue;
+          if (!boundary_.count(face_key(f))) continue;
+          while (f[0] != v) f = {f[1], f[2], f[0]};
+          w.fan.push_back(f);
+        }
+    // Re-triangulate each wedge's fan on each input face, then place the point in each wedge.
+    std::vector<Point3> place(wedges.size());
+    for (std::size_t w = 0; w < wedges.size(); ++w) {
+      if (wedges[w].fan.empty()) {
+        place[w] = points_[v];  // an interior wedge (cannot happen for a boundary point's own)
+        continue;
+      }
+      std::map<u32, std::vector<std::array<u32, 3>>> by_face;
+      for (const auto& f : wedges[w].fan) {
+        const u32 g = r_.face_of(base(f[0]), base(f[1]), base(f[2]));
+        if (g == kNone) return fail(fails_.fan);
+        by_face[g].push_back(f);
+      }
+      // Each polygon has a few triangulations (the best ears', fans from its vertices); the
+      // rounding of nearly collinear points tilts thin triangles, so a combination whose
+      // star has no interior may have a neighbour that does.
+      std::vector<std::vector<std::vector<std::array<u32, 3>>>> options;
+      for (const auto& [g, fan] : by_face) {
+        options.emplace_back();
+        if (!retriangulate(g, fan, options.back())) return fail(fails_.polygon);
+      }
+      std::vector<std::size_t> pick(options.size(), 0);
+      bool placed = false;
+      for (int tries = 0; tries < 32 && !placed; ++tries) {
+        wedges[w].new_faces.clear();
+        for (std::size_t f = 0; f < options.size(); ++f)
+          for (const auto& t : options[f][pick[f]]) wedges[w].new_faces.push_back(t);
+        placed = position(v, wedges[w], place[w]);
+        std::size_t f = 0;
+        while (f < pick.size() && ++pick[f] == options[f].size()) pick[f++] = 0;
+        if (f == pick.size()) break;
+      }
+      if (!placed) return fail(fails_.position);
+    }
+    // The new tets must fit the mesh: their faces on the polygons are new, their faces on v
+    // close up with the old fan faces and with each other.
+    for (const Wedge& w : wedges) {
+      std::unordered_map<FaceKey, int, FaceKeyHash> added;
+      for (const auto& f : w.new_faces) {
+        if (face_count_.count(face_key(f))) {
+          return fail(fails_.fit);
+        }
+        const std::array<u32, 4> t{f[1], f[0], f[2], v};
+        for (const auto& l : kTetFaces) ++added[face_key({t[l[0]], t[l[1]], t[l[2]]})];
+      }
+      for (const auto& [k, n] : added) {
+        const bool on_v = k.v[0] == v || k.v[1] == v || k.v[2] == v;
+        const auto it = face_count_.find(k);
+        const int total = n + (it == face_count_.end() ? 0 : it->second);
+        if (on_v ? total != 2 : total != 1) {
+          return fail(fails_.fit);
+        }
+      }
+    }
+    // Commit: the first wedge keeps v, the others get copies.
+    for (std::size_t w = 0; w < wedges.size(); ++w) {
+      u32 id = v;
+      if (w > 0) {
+        id = static_cast<u32>(points_.size());
+        points_.push_back(place[w]);
+        vertex_tets_.emplace_back();
+        copy_of_[id] = base(v);
+        for (u32 t : wedges[w].tets) {
+          count_faces(tets_[t], -1);
+          for (u32& x : tets_[t])
+            if (x == v) x = id;
+          count_faces(tets_[t], +1);
+          vertex_tets_[id].push_back(t);
+          auto& on_v = vertex_tets_[v];
+          on_v.erase(std::find(on_v.begin(), on_v.end(), t));
+        }
+      }
+      for (const auto& f : wedges[w].fan) boundary_.erase(face_key(f));
+      for (const auto& f : wedges[w].new_faces) {
+        const u32 t = static_cast<u32>(tets_.size());
+        tets_.push_back({f[1], f[0], f[2], id});
+        alive_.push_back(true);
+        count_faces(tets_.back(), +1);
+        for (u32 x : tets_.back()) vertex_tets_[x].push_back(t);
+        boundary_[face_key(f)] = f;
+      }
+      if (w == 0) points_[v] = place[0];
+    }
+    return true;
+  }
+
+  void count_faces(const std::array<u32, 4>& t, int d) {
+    for (const auto& l : kTetFaces) {
+      const FaceKey k = face_key({t[l[0]], t[l[1]], t[l[2]]});
+      if ((face_count_[k] += d) == 0) face_count_.erase(k);
+    }
+  }
+
+  static int shared_vertices(const std::array<u32, 4>& a, const std::array<u32, 4>& b) {
+    int n = 0;
+    for (u32 x : a)
+      for (u32 y : b) n += x == y;
+    return n;
+  }
+
+  /// The fan's outer polygon on input face g, triangulated without the fan's centre, in g's
+  /// projection plane (exact orient2d): by ear clipping, best ears first, then as fans from each
+  /// vertex that sees the whole polygon. False when there is no triangulation.
+  bool retriangulate(u32 g, const std::vector<std::array<u32, 3>>& fan,
+                     std::vector<std::vector<std::array<u32, 3>>>& options) const {
+    // Link edges x -> y of the outward faces (v, x, y); the polygon follows them.
+    std::unordered_map<u32, u32> next;
+    std::unordered_set<u32> has_prev;
+    for (const auto& f : fan) {
+      if (!next.emplace(f[1], f[2]).second) return false;  // not a simple fan
+      has_prev.insert(f[2]);
+    }
+    u32 first = fan[0][1];
+    for (const auto& f : fan)
+      if (!has_prev.count(f[1])) first = f[1];  // an open fan (v on an edge) starts here
+    std::vector<u32> poly{first};
+    for (u32 x = first; next.count(x);) {
+      x = next[x];
+      if (x == first) break;
+      poly.push_back(x);
+      if (poly.size() > fan.size() + 1) return false;
+    }
+    if (poly.size() != fan.size() + (next.count(poly.back()) ? 0 : 1)) return false;
+    // The projection plane: drop the axis of the input face's largest normal component.
+    const auto& F = r_.faces()[g];
+    const auto& P0 = r_.dt().points();
+    const Point3 n = normal(P0[F[0]], P0[F[1]], P0[F[2]]);
+    const int axis = std::fabs(n.x) >= std::fabs(n.y) && std::fabs(n.x) >= std::fabs(n.z) ? 0
+                     : std::fabs(n.y) >= std::fabs(n.z)                                 ? 1
+                                                                                        : 2;
+    auto proj = [&](u32 x) {
+      const Point3& p = points_[x];
+      return axis == 0 ? Point2{p.y, p.z} : axis == 1 ? Point2{p.z, p.x} : Point2{p.x, p.y};
+    };
+    const Sign sense = orient2d(proj(F[0]), proj(F[1]), proj(F[2]));
+    if (sense == Sign::Zero) return false;
+    auto turn = [&](u32 a, u32 b, u32 c) {
+      const Sign s = orient2d(proj(a), proj(b), proj(c));
+      return s == Sign::Zero ? 0 : s == sense ? 1 : -1;
+    };
+    // A fan of one sliver along the edge (the rounded point slightly off the edge's line): the
+    // edge itself is what is left of it; the other face's polygon closes the tet on it.
+    if (poly.size() == 2 && !next.count(poly.back())) {
+      options.emplace_back();
+      return true;
+    }
+    if (poly.size() < 3) return false;
+    // A triangle of the polygon: convex, and no other polygon vertex in it (closed).
+    auto ear = [&](u32 a, u32 b, u32 c) {
+      if (turn(a, b, c) <= 0) return false;
+      for (u32 x : poly) {
+        if (x == a || x == b || x == c) continue;
+        if (turn(a, b, x) >= 0 && turn(b, c, x) >= 0 && turn(c, a, x) >= 0) return false;
+      }
+      return true;
+    };
+    const std::size_t np = poly.size();
+    for (std::size_t k = 0; k < np; ++k) {
+      std::vector<std::array<u32, 3>> cone;
+      bool ok = true;
+      for (std::size_t i = 1; i + 1 < np && ok; ++i) {
+        const u32 a = poly[k], b = poly[(k + i) % np], c = poly[(k + i + 1) % np];
+        ok = ear(a, b, c);
+        cone.push_back({a, b, c});
+      }
+      if (ok) options.push_back(std::move(cone));
+    }
+    // Ear clipping (best ears first), offered first.
+    std::vector<Point2> flat;
+    for (u32 x : poly) flat.push_back(proj(x));
+    std::vector<std::array<u32, 3>> cut, out;
+    if (!ear_clip(flat, sense, cut)) return !options.empty();
+    for (const auto& t : cut) out.push_back({poly[t[0]], poly[t[1]], poly[t[2]]});
+    options.insert(options.begin(), std::move(out));
+    return true;
+  }
+
+  /// A position for v in wedge w where every tet on it is positive (exact), chosen for the
+  /// best worst quality by a pattern search along the axes and the faces' inward normals.
+  bool position(u32 v, const Wedge& w, Point3& out) const {
+    // The faces opposite v, outward from v's side: v' must lie on their inner side.
+    std::vector<std::array<u32, 3>> opp;
+    for (u32 t : w.tets) {
+      const auto& T = tets_[t];
+      int k = 0;
+      while (T[k] != v) ++k;
+      const auto& l = kTetFaces[k];
+      opp.push_back({T[l[0]], T[l[2]], T[l[1]]});  // orient3d(opp, v) > 0 for the tet to be positive
+    }
+    for (const auto& f : w.new_faces) opp.push_back({f[0], f[1], f[2]});
+    // tets (f1, f0, f2, v') positive <=> orient3d(f0, f1, f2, v') < 0; flip to the same sense:
+    for (std::size_t i = w.tets.size(); i < opp.size(); ++i) std::swap(opp[i][1], opp[i][2]);
+    auto worst = [&](const Point3& x) {
+      double q = INFINITY;
+      for (const auto& f : opp) q = std::min(q, quality(points_[f[0]], points_[f[1]], points_[f[2]], x));
+      return q;
+    };
+    // Start from the deepest point of the half-spaces (the kernel of the new star), then
+    // improve the worst quality by a pattern search along the axes.
+    std::vector<std::pair<Point3, Point3>> planes;
+    double R = 0;
+    for (const auto& f : opp) {
+      const Point3 &a = points_[f[0]], &b = points_[f[1]], &c = points_[f[2]];
+      Point3 n = normal(a, b, c);
+      const double l = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+      if (!(l > 0)) return false;
+      planes.push_back({{n.x / l, n.y / l, n.z / l}, a});
+      for (u32 x : f) R = std::max(R, dist(points_[x], points_[v]));
+    }
+    Point3 x;
+    const double depth = deepest_point(planes, points_[v], R, x);
+    if (!(depth > 0)) return false;
+    double wx = worst(x);
+    double step = INFINITY;
+    for (const auto& f : opp)
+      for (u32 y : f) step = std::min(step, dist(points_[y], x));
+    step *= 0.25;
+    const double stop = step * 1e-4;
+    const Point3 dirs[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    for (int it = 0; it < 200 && step > stop; ++it) {
+      Point3 best = x;
+      double wb = wx;
+      for (const Point3& d : dirs) {
+        const Point3 y{x.x + step * d.x, x.y + step * d.y, x.z + step * d.z};
+        const double wy = worst(y);
+        if (wy > wb) wb = wy, best = y;
+      }
+      if (wb > wx) x = best, wx = wb;
+      else step *= 0.5;
+    }
+    for (const auto& f : opp)
+      if (orient3d(points_[f[0]], points_[f[1]], points_[f[2]], x) != Sign::Positive) return false;
+    out = x;
+    return true;
+  }
+
+  const Recovery& r_;
+  std::vector<Point3> points_;
+  std::vector<std::array<u32, 4>> tets_;
+  std::vector<bool> alive_;
+  std::vector<std::vector<u32>> vertex_tets_;
+  std::unordered_map<FaceKey, std::array<u32, 3>, FaceKeyHash> boundary_;
+  std::unordered_map<FaceKey, int, FaceKeyHash> face_count_;  // faces of the tets
+  std::unordered_map<u32, u32> copy_of_;
+  ConformityFailures fails_;
+
+  static bool fail(std::size_t& counter) {
+    ++counter;
+    return false;
+  }
+};
+
+}  // namespace
+
+Conformed conform(const Recovery& r, std::vector<std::array<u32, 4>> inside, const std::vector<int>& labels) {
+  Conformity c(r, std::move(inside));
+  Conformed out;
+  out.left = c.run();
+  out.mesh = c.mesh(labels);
+  out.copies = c.copies();
+  out.failures = c.failures();
+  return out;
+}
+
+}  // namespace tetfront::delaunay_detail

@@ -1,0 +1,31 @@
+// The Delaunay method's third stage, boundary conformity recovery (Algorithm 5): the Steiner
+// points the geometry recovery put on the surface are taken off it again (delaunay_mesh.hpp
+// describes how). Internal to algorithms/volume/delaunay/.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "recovery.hpp"
+#include "tetfront/mesh/tet_mesh.hpp"
+
+namespace tetfront::delaunay_detail {
+
+/// Why points could not be taken off the surface (counted over all attempts).
+struct ConformityFailures {
+  std::size_t fan = 0, polygon = 0, position = 0, fit = 0;
+};
+
+struct Conformed {
+  TetMesh mesh;                 ///< on the recovery's vertices, then the copies made for wedges
+  std::size_t left = 0;         ///< Steiner points that stay on the surface
+  std::size_t copies = 0;       ///< points copied for a second wedge
+  ConformityFailures failures;
+};
+
+/// Takes every Steiner point off the surface of the inside tets that can be; boundary faces are
+/// labelled with labels[input face].
+Conformed conform(const Recovery& r, std::vector<std::array<u32, 4>> inside, const std::vector<int>& labels);
+
+}  // namespace tetfront::delaunay_detail

@@ -1,0 +1,364 @@
+// The Delaunay method's first two stages (delaunay_mesh.hpp has the whole method): the
+// conforming Delaunay triangulation of a surface (geometry recovery, Algorithm 4), the inside
+// and outside cells, and the refinement inside. Internal to algorithms/volume/delaunay/.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "tetfront/kernel/construction.hpp"
+#include "tetfront/kernel/intersection.hpp"
+#include "tetfront/kernel/predicates.hpp"
+#include "tetfront/mesh/face_key.hpp"
+#include "tetfront/volume/delaunay.hpp"
+#include "tetfront/volume/delaunay_mesh.hpp"
+
+namespace tetfront::delaunay_detail {
+
+using u32 = std::uint32_t;
+constexpr u32 kNone = 0xffffffffu;
+
+inline std::uint64_t edge_key(u32 a, u32 b) {
+  if (a > b) std::swap(a, b);
+  return (std::uint64_t{a} << 32) | b;
+}
+
+inline Point3 lerp(const Point3& a, const Point3& b, double t) {
+  return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z)};
+}
+
+inline double dist(const Point3& a, const Point3& b) {
+  return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
+}
+
+inline Point3 normal(const Point3& a, const Point3& b, const Point3& c) {
+  const Point3 u{b.x - a.x, b.y - a.y, b.z - a.z}, v{c.x - a.x, c.y - a.y, c.z - a.z};
+  return {u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
+}
+
+// Where a vertex of the recovery lies: an input vertex, a Steiner point on an input edge or on
+// an input triangle.
+enum class Kind : std::uint8_t { Input, OnEdge, OnFace, Interior };
+
+// ---------------------------------------------------------------------------------------------
+// Stage 1 and 2: the conforming Delaunay triangulation and the inside cells.
+
+class Recovery {
+ public:
+  Recovery(const std::vector<Point3>& pts, const std::vector<std::array<u32, 3>>& faces,
+           const DelaunayMeshOptions& o)
+      : faces_(faces), dt_(pts) {
+    for (u32 i = 0; i < pts.size(); ++i)
+      if (dt_.input_vertex()[i] != i)
+        throw std::invalid_argument("Delaunay method: surface vertices " +
+                                    std::to_string(dt_.input_vertex()[i]) + " and " +
+                                    std::to_string(i) + " have the same coordinates");
+    max_steiner_ = o.max_steiner ? o.max_steiner : 20 * pts.size() + 1000;
+    max_rounds_ = o.max_rounds;
+    kind_.assign(pts.size(), Kind::Input);
+    owner_.assign(pts.size(), kNone);
+    vertex_faces_.resize(pts.size());
+    std::unordered_map<std::uint64_t, u32> edge_id;
+    face_edges_.resize(faces.size());
+    for (u32 f = 0; f < faces.size(); ++f)
+      for (int i = 0; i < 3; ++i) {
+        const u32 a = faces[f][i], b = faces[f][(i + 1) % 3];
+        vertex_faces_[a].push_back(f);
+        const auto [it, fresh] = edge_id.try_emplace(edge_key(a, b), static_cast<u32>(edges_.size()));
+        if (fresh) {
+          edges_.push_back({std::min(a, b), std::max(a, b)});
+          edge_faces_.emplace_back();
+          edge_points_.push_back({{0.0, std::min(a, b)}, {1.0, std::max(a, b)}});
+        }
+        edge_faces_[it->second].push_back(f);
+        face_edges_[f][i] = it->second;
+      }
+  }
+
+  /// Geometry recovery: Steiner points until every input edge and face is a union of
+  /// triangulation edges and faces.
+  void recover() {
+    for (int round = 0;; ++round) {
+      if (round >= max_rounds_)
+        throw std::runtime_error("Delaunay method: geometry recovery did not finish in " +
+                                 std::to_string(max_rounds_) + " rounds");
+      if (split_missing_edges()) continue;
+      if (!split_uncovered_faces()) break;
+    }
+  }
+
+  /// Labels the cells inside or outside the surface, by its orientation (exact).
+  void classify();
+  /// The cells inside, as tets on the recovery's vertices (after classify()).
+  std::vector<std::array<u32, 4>> inside_cells() const;
+  /// Delaunay refinement inside: the circumcentre of every inside cell of quality below q_bad
+  /// is inserted when the cells it takes are all inside (so no surface face or edge is lost);
+  /// at most max_points points. Returns how many were inserted.
+  std::size_t refine(double q_bad, std::size_t max_points);
+
+  bool on_face(u32 v, u32 f) const {
+    switch (kind_[v]) {
+      case Kind::Input:
+        return std::find(vertex_faces_[v].begin(), vertex_faces_[v].end(), f) != vertex_faces_[v].end();
+      case Kind::OnEdge: {
+        const auto& ef = edge_faces_[owner_[v]];
+        return std::find(ef.begin(), ef.end(), f) != ef.end();
+      }
+      case Kind::OnFace:
+        return owner_[v] == f;
+      case Kind::Interior:
+        return false;
+    }
+    return false;
+  }
+  /// The input faces a vertex lies on.
+  std::vector<u32> faces_of(u32 v) const {
+    switch (kind_[v]) {
+      case Kind::Input: return vertex_faces_[v];
+      case Kind::OnEdge: return edge_faces_[owner_[v]];
+      case Kind::OnFace: return {owner_[v]};
+      case Kind::Interior: return {};
+    }
+    return {};
+  }
+  /// The input face that the triangle xyz lies on, or kNone.
+  u32 face_of(u32 x, u32 y, u32 z) const {
+    for (u32 f : faces_of(x))
+      if (on_face(y, f) && on_face(z, f)) return f;
+    return kNone;
+  }
+
+  const Delaunay3& dt() const { return dt_; }
+  Kind kind(u32 v) const { return kind_[v]; }
+  u32 owner(u32 v) const { return owner_[v]; }
+  std::size_t steiner_edges() const { return steiner_edges_; }
+  std::size_t steiner_faces() const { return steiner_faces_; }
+  const std::vector<std::array<u32, 3>>& faces() const { return faces_; }
+
+ private:
+  u32 add_steiner(const Point3& p, Kind k, u32 owner) {
+    if (steiner_edges_ + steiner_faces_ >= max_steiner_)
+      throw std::runtime_error("Delaunay method: geometry recovery needed more than " +
+                               std::to_string(max_steiner_) + " Steiner points");
+    const u32 before = static_cast<u32>(dt_.points().size());
+    const u32 v = dt_.insert(p);
+    if (v != before)
+      throw std::runtime_error("Delaunay method: a Steiner point fell on vertex " + std::to_string(v) +
+                               " (features below the coordinates' resolution)");
+    kind_.push_back(k);
+    owner_.push_back(owner);
+    (k == Kind::OnEdge ? steiner_edges_ : steiner_faces_)++;
+    return v;
+  }
+
+  std::unordered_set<std::uint64_t> dt_edges() const {
+    std::unordered_set<std::uint64_t> s;
+    s.reserve(dt_.cells().size() * 2);
+    for (u32 c = 0; c < dt_.cells().size(); ++c) {
+      if (!dt_.alive(c) || !dt_.finite(c)) continue;
+      const auto& v = dt_.cells()[c].v;
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j) s.insert(edge_key(v[i], v[j]));
+    }
+    return s;
+  }
+
+  /// Splits every subsegment missing from the triangulation; false when none is missing.
+  bool split_missing_edges() {
+    const auto present = dt_edges();
+    struct Split {
+      u32 edge;
+      double t;
+    };
+    std::vector<Split> splits;
+    for (u32 e = 0; e < edges_.size(); ++e) {
+      const auto& pts = edge_points_[e];
+      const double len = dist(dt_.points()[edges_[e][0]], dt_.points()[edges_[e][1]]);
+      for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+        if (present.count(edge_key(pts[i].second, pts[i + 1].second))) continue;
+        const double t0 = pts[i].first, t1 = pts[i + 1].first;
+        double t = 0.5 * (t0 + t1);
+        // Concentric shells: from an input vertex, split at a power of two, so that the splits
+        // of two edges meeting at a small angle at that vertex meet on common spheres.
+        const bool from0 = t0 == 0.0, from1 = t1 == 1.0;
+        if (from0 != from1 && len > 0) {
+          const double l = (t1 - t0) * len;
+          const double d = std::exp2(std::round(std::log2(0.5 * l)));
+          t = from0 ? t0 + d / len : t1 - d / len;
+        }
+        splits.push_back({e, t});
+      }
+    }
+    for (const Split& s : splits) {
+      const Point3 p = lerp(dt_.points()[edges_[s.edge][0]], dt_.points()[edges_[s.edge][1]], s.t);
+      const u32 v = add_steiner(p, Kind::OnEdge, s.edge);
+      auto& pts = edge_points_[s.edge];
+      pts.insert(std::upper_bound(pts.begin(), pts.end(), std::make_pair(s.t, 0u),
+                                  [](const auto& a, const auto& b) { return a.first < b.first; }),
+                 {s.t, v});
+    }
+    return !splits.empty();
+  }
+
+  /// For every input face not covered by triangulation faces, a Steiner point where a crossing
+  /// triangulation edge meets it; false when every face is covered.
+  bool split_uncovered_faces() {
+    // The triangulation faces on each input face.
+    std::vector<std::vector<std::array<u32, 3>>> sub(faces_.size());
+    const auto& cells = dt_.cells();
+    for (u32 c = 0; c < cells.size(); ++c) {
+      if (!dt_.alive(c)) continue;
+      for (u32 i = 0; i < 4; ++i) {
+        const u32 n = cells[c].adj[i] >> 2;
+        if (n < c) continue;  // each face once
+        std::array<u32, 3> f;
+        int k = 0;
+        bool infinite = false;
+        for (u32 j = 0; j < 4; ++j)
+          if (j != i) {
+            f[k++] = cells[c].v[j];
+            infinite |= cells[c].v[j] == Delaunay3::kInfinite;
+          }
+        if (infinite) continue;
+        for (u32 g : faces_of(f[0]))
+          if (on_face(f[1], g) && on_face(f[2], g)) sub[g].push_back(f);
+      }
+    }
+    std::vector<u32> uncovered;
+    for (u32 g = 0; g < faces_.size(); ++g)
+      if (!covered(g, sub[g])) uncovered.push_back(g);
+    if (uncovered.empty()) return false;
+
+    // Vertex to cells, for the search of crossing edges.
+    std::vector<u32> start(dt_.points().size() + 1, 0), list;
+    for (u32 c = 0; c < cells.size(); ++c)
+      if (dt_.alive(c) && dt_.finite(c))
+        for (u32 v : cells[c].v) ++start[v + 1];
+    for (std::size_t v = 1; v < start.size(); ++v) start[v] += start[v - 1];
+    list.resize(start.back());
+    {
+      std::vector<u32> fill(start.begin(), start.end() - 1);
+      for (u32 c = 0; c < cells.size(); ++c)
+        if (dt_.alive(c) && dt_.finite(c))
+          for (u32 v : cells[c].v) list[fill[v]++] = c;
+    }
+    std::vector<Point3> inserts;
+    std::vector<u32> owners;
+    for (u32 g : uncovered) {
+      Point3 p;
+      if (!crossing_point(g, start, list, p)) {
+        // No edge crosses g's interior (the rounding of earlier Steiner points can leave a face
+        // uncovered that way): split it at its centroid.
+        const auto& P = dt_.points();
+        const Point3 &a = P[faces_[g][0]], &b = P[faces_[g][1]], &c = P[faces_[g][2]];
+        p = {(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3, (a.z + b.z + c.z) / 3};
+      }
+      inserts.push_back(p);
+      owners.push_back(g);
+    }
+    for (std::size_t i = 0; i < inserts.size(); ++i) add_steiner(inserts[i], Kind::OnFace, owners[i]);
+    return true;
+  }
+
+  /// The faces on g make a disk bounded by g's subsegments: each subsegment in one of them,
+  /// every other edge in two.
+  bool covered(u32 g, const std::vector<std::array<u32, 3>>& sub) const {
+    if (sub.empty()) return false;
+    std::unordered_map<std::uint64_t, int> count;
+    for (const auto& f : sub)
+      for (int i = 0; i < 3; ++i) ++count[edge_key(f[i], f[(i + 1) % 3])];
+    std::size_t boundary = 0;
+    for (u32 e : face_edges_[g]) {
+      const auto& pts = edge_points_[e];
+      for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+        const auto it = count.find(edge_key(pts[i].second, pts[i + 1].second));
+        if (it == count.end() || it->second != 1) return false;
+        ++boundary;
+      }
+    }
+    std::size_t ones = 0;
+    for (const auto& [k, n] : count) {
+      if (n == 1) ++ones;
+      else if (n != 2) return false;
+    }
+    return ones == boundary;
+  }
+
+  /// A point where a triangulation edge crosses the interior of input face g (the crossing
+  /// furthest inside g), found among the cells that meet g.
+  bool crossing_point(u32 g, const std::vector<u32>& start, const std::vector<u32>& list, Point3& out) const {
+    const auto& P = dt_.points();
+    const auto& cells = dt_.cells();
+    const Point3 &A = P[faces_[g][0]], &B = P[faces_[g][1]], &C = P[faces_[g][2]];
+    const Vertex va{A, faces_[g][0]}, vb{B, faces_[g][1]}, vc{C, faces_[g][2]};
+    std::unordered_set<u32> seen;
+    std::vector<u32> stack;
+    for (u32 w : faces_[g])
+      for (u32 i = start[w]; i < start[w + 1]; ++i)
+        if (seen.insert(list[i]).second) stack.push_back(list[i]);
+    double best = -1;
+    bool found = false;
+    std::unordered_set<std::uint64_t> tried;
+    while (!stack.empty()) {
+      const u32 c = stack.back();
+      stack.pop_back();
+      const auto& v = cells[c].v;
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j) {
+          const u32 x = v[i], y = v[j];
+          if (on_face(x, g) || on_face(y, g) || !tried.insert(edge_key(x, y)).second) continue;
+          const Sign sx = orient3d(A, B, C, P[x]), sy = orient3d(A, B, C, P[y]);
+          if (sx == Sign::Zero || sy == Sign::Zero || sx == sy) continue;
+          const Sign s1 = orient3d(P[x], P[y], A, B), s2 = orient3d(P[x], P[y], B, C),
+                     s3 = orient3d(P[x], P[y], C, A);
+          if (s1 == Sign::Zero || s1 != s2 || s2 != s3) continue;
+          const Point3 p = segment_plane_intersection(P[x], P[y], A, B, C);
+          // Depth inside g: the smallest barycentric coordinate (in doubles: only a choice).
+          const Point3 n = normal(A, B, C);
+          const double area = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+          auto bary = [&](const Point3& a, const Point3& b) {
+            const Point3 m = normal(a, b, p);
+            return (m.x * n.x + m.y * n.y + m.z * n.z) / (area * area);
+          };
+          const double depth = std::min({bary(A, B), bary(B, C), bary(C, A)});
+          if (depth > best) best = depth, out = p, found = true;
+        }
+      // On to the neighbours across faces that meet g.
+      for (u32 i = 0; i < 4; ++i) {
+        const u32 n = cells[c].adj[i] >> 2;
+        if (!dt_.finite(n) || seen.count(n)) continue;
+        std::array<Vertex, 3> f;
+        int k = 0;
+        for (u32 j = 0; j < 4; ++j)
+          if (j != i) f[k++] = Vertex{P[v[j]], v[j]};
+        if (triangle_triangle_conflict<Exact>(f[0], f[1], f[2], va, vb, vc)) {
+          seen.insert(n);
+          stack.push_back(n);
+        }
+      }
+    }
+    return found;
+  }
+
+  std::vector<std::array<u32, 3>> faces_;
+  Delaunay3 dt_;
+  std::size_t max_steiner_ = 0, steiner_edges_ = 0, steiner_faces_ = 0;
+  int max_rounds_ = 0;
+  std::vector<Kind> kind_;
+  std::vector<u32> owner_;
+  std::vector<std::uint8_t> label_;  // per cell: 1 inside, 2 outside
+  std::vector<std::vector<u32>> vertex_faces_;
+  std::vector<std::array<u32, 2>> edges_;
+  std::vector<std::vector<u32>> edge_faces_;
+  std::vector<std::vector<std::pair<double, u32>>> edge_points_;  // (t, vertex), sorted by t
+  std::vector<std::array<u32, 3>> face_edges_;
+};
+
+}  // namespace tetfront::delaunay_detail
