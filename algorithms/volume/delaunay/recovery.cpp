@@ -14,7 +14,6 @@ namespace tetfront::delaunay_detail {
 
 void Recovery::classify() {
   const auto& cells = dt_.cells();
-  const auto& P = dt_.points();
   // 0 unknown, 1 inside, 2 outside.
   std::vector<std::uint8_t>& label = label_;
   label.assign(cells.size(), 0);
@@ -39,10 +38,10 @@ void Recovery::classify() {
     for (u32 i = 0; i < 4; ++i) {
       const auto& l = kTetFaces[i];
       const u32 g = face_of(v[l[0]], v[l[1]], v[l[2]]);
-      if (g == kNone) continue;
+      if (g == kNone || !in_cover(c, i, g)) continue;
+      // A face of g's cover: a wall, its inner cell inside and its outer cell outside.
       surface_face.insert(face_key({v[l[0]], v[l[1]], v[l[2]]}));
-      const Sign s = orient3d(P[faces_[g][0]], P[faces_[g][1]], P[faces_[g][2]], P[v[i]]);
-      if (s != Sign::Zero) set(c, s == Sign::Negative ? 1 : 2);
+      set(c, side_of(c, i, g) > 0 ? 1 : 2);
     }
   }
   while (!stack.empty()) {

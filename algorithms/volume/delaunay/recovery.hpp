@@ -17,6 +17,7 @@
 #include "tetfront/kernel/intersection.hpp"
 #include "tetfront/kernel/predicates.hpp"
 #include "tetfront/mesh/face_key.hpp"
+#include "tetfront/mesh/tet_mesh.hpp"
 #include "tetfront/volume/delaunay.hpp"
 #include "tetfront/volume/delaunay_mesh.hpp"
 
@@ -80,6 +81,17 @@ class Recovery {
         edge_faces_[it->second].push_back(f);
         face_edges_[f][i] = it->second;
       }
+    axis_.resize(faces.size());
+    axis_sign_.resize(faces.size());
+    for (u32 f = 0; f < faces.size(); ++f) {
+      const Point3 n = normal(pts[faces[f][0]], pts[faces[f][1]], pts[faces[f][2]]);
+      const double ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z);
+      axis_[f] = ax >= ay && ax >= az ? 0 : ay >= az ? 1 : 2;
+      const auto proj = [&](const Point3& p) {
+        return axis_[f] == 0 ? Point2{p.y, p.z} : axis_[f] == 1 ? Point2{p.z, p.x} : Point2{p.x, p.y};
+      };
+      axis_sign_[f] = orient2d(proj(pts[faces[f][0]]), proj(pts[faces[f][1]]), proj(pts[faces[f][2]]));
+    }
   }
 
   /// Geometry recovery: Steiner points until every input edge and face is a union of
@@ -133,6 +145,40 @@ class Recovery {
     for (u32 f : faces_of(x))
       if (on_face(y, f) && on_face(z, f)) return f;
     return kNone;
+  }
+
+  /// Whether every vertex of cell c lies on input face g: a flat cell between two layers of
+  /// triangulation faces on g (Steiner points rounded off g's plane make them).
+  bool flat_on(u32 c, u32 g) const {
+    if (!dt_.finite(c)) return false;
+    for (u32 w : dt_.cells()[c].v)
+      if (!on_face(w, g)) return false;
+    return true;
+  }
+  /// For face i of cell c, lying on input face g: +1 when c is on g's inner side, -1 when on
+  /// its outer side, 0 when the face is degenerate in g's projection. Exact: the face's
+  /// orientation (outward from c) against g's, both projected on g's dominant plane.
+  int side_of(u32 c, u32 i, u32 g) const {
+    const auto& P = dt_.points();
+    const auto& v = dt_.cells()[c].v;
+    const auto& l = kTetFaces[i];
+    const int ax = axis_[g];
+    auto proj = [&](u32 w) {
+      const Point3& p = P[w];
+      return ax == 0 ? Point2{p.y, p.z} : ax == 1 ? Point2{p.z, p.x} : Point2{p.x, p.y};
+    };
+    const Sign s = orient2d(proj(v[l[0]]), proj(v[l[1]]), proj(v[l[2]]));
+    if (s == Sign::Zero) return 0;
+    return s == axis_sign_[g] ? 1 : -1;
+  }
+  /// Whether face i of cell c (on input face g) is part of g's cover: the faces on g whose
+  /// inner cell is not flat on g. A layer of flat cells is thus left outside, its lower
+  /// faces kept.
+  bool in_cover(u32 c, u32 i, u32 g) const {
+    const int s = side_of(c, i, g);
+    if (s == 0) return false;
+    const u32 inner = s > 0 ? c : dt_.cells()[c].adj[i] >> 2;
+    return !flat_on(inner, g);
   }
 
   const Delaunay3& dt() const { return dt_; }
@@ -228,7 +274,7 @@ class Recovery {
           }
         if (infinite) continue;
         for (u32 g : faces_of(f[0]))
-          if (on_face(f[1], g) && on_face(f[2], g)) sub[g].push_back(f);
+          if (on_face(f[1], g) && on_face(f[2], g) && in_cover(c, i, g)) sub[g].push_back(f);
       }
     }
     std::vector<u32> uncovered;
@@ -359,6 +405,8 @@ class Recovery {
   std::vector<std::vector<u32>> edge_faces_;
   std::vector<std::vector<std::pair<double, u32>>> edge_points_;  // (t, vertex), sorted by t
   std::vector<std::array<u32, 3>> face_edges_;
+  std::vector<std::uint8_t> axis_;  // per input face: the coordinate dropped in projections
+  std::vector<Sign> axis_sign_;      // and the face's orientation in that projection
 };
 
 }  // namespace tetfront::delaunay_detail
