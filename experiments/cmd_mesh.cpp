@@ -78,7 +78,8 @@ int mesh(const Args& args) {
     write_file_atomically(stats, [&](std::ostream& os) {
       os << "{\n  \"mesher\": \"" << mesher << "\",\n  \"seconds\": " << secs;
       os.precision(17);
-      for (const auto& [k, v] : result.stats) os << ",\n  \"" << k << "\": " << v;
+      for (const auto& [k, v] : result.stats)
+        if (k != "seconds") os << ",\n  \"" << k << "\": " << v;  // once: the wall time above
       os << "\n}\n";
     });
   if (!quiet) {

@@ -35,7 +35,12 @@ expect 0 "mesh a cube with the default (aft+delaunay)" -- "$tetfront" mesh "$dat
 has out.txt "0 front faces left"
 has stats_default.json '"mesher": "aft+delaunay"'
 expect 0 "check the default mesh against its surface" -- "$tetfront" check "$work/cube_default.mesh" --surface "$data/good/cube.off"
-expect 0 "mesh a cube with the Delaunay method alone" -- "$tetfront" mesh "$data/good/cube.off" -o "$work/cube_dt.mesh" --mesher delaunay
+expect 0 "mesh a cube with the Delaunay method alone" -- "$tetfront" mesh "$data/good/cube.off" -o "$work/cube_dt.mesh" --mesher delaunay --stats "$work/stats_dt.json"
+# Every key once (the mesher's own "seconds" was written a second time).
+for j in stats_default.json stats_dt.json; do
+  if [ "$(grep -c '"seconds"' "$work/$j")" -eq 1 ]; then passed=$((passed + 1)); else
+    echo "FAIL: $j: \"seconds\" is not there exactly once"; failures=$((failures + 1)); fi
+done
 expect 0 "check the Delaunay mesh against its surface" -- "$tetfront" check "$work/cube_dt.mesh" --surface "$data/good/cube.off"
 expect 1 "delaunay takes no coarsening" -- "$tetfront" mesh "$data/good/cube.off" -o "$work/cube_dk.mesh" --mesher delaunay -k 1.2
 no_file "$work/cube_dk.mesh" "delaunay with a coarsening factor"
