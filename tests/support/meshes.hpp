@@ -1,9 +1,12 @@
-// Meshes with known answers for tests: the Kuhn triangulation of the unit cube grid, and the
-// Schönhardt polyhedron (no triangulation without Steiner points).
+// Meshes with known answers for tests: the Kuhn triangulation of the unit cube grid, the
+// Schönhardt polyhedron (no triangulation without Steiner points), and prisms with fan caps
+// (needle triangles meeting at one vertex, as in CAD exports of cylinders).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <vector>
 
 #include "tetfront/kernel/predicates.hpp"
 #include "tetfront/mesh/tet_mesh.hpp"
@@ -75,6 +78,31 @@ inline TriangleSoup schoenhardt() {
     if (!convex) return s;
   }
   return {};
+}
+
+/// A prism over an n-gon inscribed in the ellipse x^2 + (y / ry)^2 = 1, of height h, its
+/// vertices at the irregular angles 2 pi (k + 0.45 sin(2.3 k + seed)) / n; each side a quad cut in
+/// two, each cap a fan from its first vertex (needle triangles meeting at a small angle: the
+/// conforming Delaunay recovery puts many points on those edges). Outward, closed. Labels 1.
+inline TriangleSoup fan_prism(int n, double h, int seed, double ry) {
+  TriangleSoup s;
+  std::vector<double> angle;
+  for (int k = 0; k < n; ++k)
+    angle.push_back(2 * 3.141592653589793 * (k + 0.45 * std::sin(2.3 * k + seed)) / n);
+  std::sort(angle.begin(), angle.end());
+  for (double z : {0.0, h})
+    for (double a : angle) s.points.push_back({std::cos(a), ry * std::sin(a), z});
+  auto tri = [&](int a, int b, int c) { s.triangles.push_back({{VertexId(a), VertexId(b), VertexId(c)}, 1}); };
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    tri(i, j, n + j);
+    tri(i, n + j, n + i);
+  }
+  for (int k = 1; k + 1 < n; ++k) {
+    tri(0, k + 1, k);
+    tri(n, n + k, n + k + 1);
+  }
+  return s;
 }
 
 }  // namespace tetfront::test

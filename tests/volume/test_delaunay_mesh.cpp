@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "support/meshes.hpp"
 #include "tetfront/mesh/certificate.hpp"
 #include "tetfront/surface/builtin.hpp"
@@ -80,6 +82,29 @@ TEST(DelaunayMesh, SchoenhardtPolyhedron) {
   const VolumeResult r = mesh_delaunay(s);
   expect_certified(s, r, "Schoenhardt");
   EXPECT_GT(r.mesh.points.size(), s.points.size());
+}
+
+// Fans of needle triangles: the points recovery puts on their edges sit in stars that no one
+// point sees (slivers along the edges, the points an ulp off the edges' lines). When moving
+// points makes no more progress, such a star is meshed afresh without its point, or the point
+// is collapsed onto a neighbour on the same edge; the surface is kept on all 48 prisms (without
+// those last resorts, 3 of them kept Steiner points on their surface).
+TEST(DelaunayMesh, FanPrismsKeepTheirSurface) {
+  double collapsed = 0, remeshed = 0;
+  for (int n : {12, 20})
+    for (double h : {0.1, 0.5, 2.0})
+      for (int seed = 0; seed < 4; ++seed)
+        for (double ry : {1.0, 0.4}) {
+          const TriangleSoup s = test::fan_prism(n, h, seed, ry);
+          const VolumeResult r = mesh_delaunay(s);
+          const std::string what = "prism n " + std::to_string(n) + " h " + std::to_string(h) +
+                                   " seed " + std::to_string(seed) + " ry " + std::to_string(ry);
+          expect_certified(s, r, what.c_str());
+          collapsed += r.stats.at("steiner_collapsed");
+          remeshed += r.stats.at("steiner_stars_remeshed");
+        }
+  EXPECT_GT(collapsed, 0);  // both last resorts are taken somewhere in the sweep
+  EXPECT_GT(remeshed, 0);
 }
 
 TEST(DelaunayMesh, RefinementInsideLiftsTheWorstTet) {

@@ -11,6 +11,7 @@
 #include "tetfront/kernel/measures.hpp"
 #include "tetfront/kernel/predicates.hpp"
 #include "tetfront/mesh/face_key.hpp"
+#include "tetfront/volume/delaunay_mesh.hpp"
 
 namespace tetfront::delaunay_detail {
 namespace {
@@ -105,7 +106,8 @@ class Conformity {
 
   /// Takes every Steiner point off the surface that can be; returns how many stay on it.
   /// Points that fail are tried again after the others have moved (their fans change), until
-  /// a pass moves none.
+  /// a pass moves none; then, as the last resorts, each one's star is meshed afresh without it
+  /// or it is collapsed onto a neighbour, and the passes go on while that helps.
   std::size_t run() {
     std::vector<u32> todo;
     for (Kind k : {Kind::OnEdge, Kind::OnFace})
@@ -115,8 +117,18 @@ class Conformity {
       std::vector<u32> failed;
       for (u32 v : todo)
         if (on_boundary(v) && !remove_from_boundary(v)) failed.push_back(v);
-      if (failed.size() == todo.size() || failed.empty()) return failed.size();
-      todo = std::move(failed);
+      if (failed.empty()) return 0;
+      if (failed.size() < todo.size()) {
+        todo = std::move(failed);
+        continue;
+      }
+      std::vector<u32> still;
+      last_resort_ = true;
+      for (u32 v : failed)
+        if (on_boundary(v) && !remove_from_boundary(v) && !collapse(v)) still.push_back(v);
+      last_resort_ = false;
+      if (still.size() == failed.size()) return still.size();
+      todo = std::move(still);
     }
   }
 
@@ -130,13 +142,15 @@ class Conformity {
         m.region.push_back(1);
       }
     for (const auto& [key, f] : boundary_) {
-      const u32 g = r_.face_of(base(f[0]), base(f[1]), base(f[2]));
+      const u32 g = input_face(f);
       m.boundary.push_back({{VertexId(f[0]), VertexId(f[1]), VertexId(f[2])}, g == kNone ? 0 : labels[g]});
     }
     return m;
   }
 
   std::size_t copies() const { return copy_of_.size(); }
+  std::size_t collapsed() const { return collapsed_; }
+  std::size_t remeshed() const { return remeshed_; }
 
   const ConformityFailures& failures() const { return fails_; }
 
@@ -208,7 +222,7 @@ class Conformity {
       }
       std::map<u32, std::vector<std::array<u32, 3>>> by_face;
       for (const auto& f : wedges[w].fan) {
-        const u32 g = r_.face_of(base(f[0]), base(f[1]), base(f[2]));
+        const u32 g = input_face(f);
         if (g == kNone) return fail(fails_.fan);
         by_face[g].push_back(f);
       }
@@ -231,7 +245,16 @@ class Conformity {
         while (f < pick.size() && ++pick[f] == options[f].size()) pick[f++] = 0;
         if (f == pick.size()) break;
       }
-      if (!placed) return fail(fails_.position);
+      if (!placed) {
+        // No point of the star sees all of it: with one wedge, mesh the star afresh.
+        if (last_resort_ && wedges.size() == 1) {
+          wedges[0].new_faces.clear();
+          for (const auto& option : options)
+            for (const auto& t : option[0]) wedges[0].new_faces.push_back(t);
+          if (remesh_star(v, wedges[0])) return true;
+        }
+        return fail(fails_.position);
+      }
     }
     // The new tets must fit the mesh: their faces on the polygons are new, their faces on v
     // close up with the old fan faces and with each other.
@@ -283,6 +306,259 @@ class Conformity {
       if (w == 0) points_[v] = place[0];
     }
     return true;
+  }
+
+  /// The input face a triangle lies on, or kNone (points remesh_star() adds lie on none).
+  u32 input_face(const std::array<u32, 3>& f) const {
+    const u32 n = static_cast<u32>(r_.dt().points().size());
+    const u32 a = base(f[0]), b = base(f[1]), c = base(f[2]);
+    return a < n && b < n && c < n ? r_.face_of(a, b, c) : kNone;
+  }
+
+  /// Where a point lies (copies and the points remesh_star() adds included).
+  Kind kind(u32 u) const {
+    const u32 b = base(u);
+    return b < r_.dt().points().size() ? r_.kind(b) : Kind::Interior;
+  }
+
+  /// For a point of one wedge whose star has no kernel: the star, then the star grown by the
+  /// tets across its link faces (up to twice), meshed afresh without v by the Delaunay method,
+  /// bounded by the link faces and the fan re-triangulated. Kept when that keeps the cavity's
+  /// surface, every tet is positive (exact) and their boundary is exactly the cavity's: then
+  /// they fill the cavity. Interior points inside a grown cavity go; v is no longer used.
+  bool remesh_star(u32 v, const Wedge& w) {
+    if (++remesh_tries_[v] > 2) return false;  // the passes after: mostly the same cavity again
+    std::unordered_set<u32> cavity;
+    std::unordered_map<FaceKey, std::array<u32, 3>, FaceKeyHash> shell;  // outward
+    auto take = [&](u32 t) {
+      cavity.insert(t);
+      for (const auto& l : kTetFaces) {
+        const auto& T = tets_[t];
+        const std::array<u32, 3> f{T[l[0]], T[l[1]], T[l[2]]};
+        if (!shell.erase(face_key(f))) shell.emplace(face_key(f), f);
+      }
+    };
+    for (u32 t : w.tets) take(t);
+    for (const auto& f : w.fan) shell.erase(face_key(f));
+    for (int ring = 0; ring < 3; ++ring) {
+      if (ring > 0) {
+        std::vector<u32> across;
+        for (const auto& [k, f] : shell) {
+          if (boundary_.count(k)) continue;
+          for (u32 t : vertex_tets_[f[0]])
+            if (alive_[t] && !cavity.count(t) && std::count(tets_[t].begin(), tets_[t].end(), f[1]) &&
+                std::count(tets_[t].begin(), tets_[t].end(), f[2]))
+              across.push_back(t);
+        }
+        if (across.empty()) break;
+        for (u32 t : across)
+          if (!cavity.count(t)) take(t);
+      }
+      // Every vertex of the cavity but v and interior points must stay on its boundary.
+      std::unordered_set<u32> on_shell;
+      for (const auto& [k, f] : shell) on_shell.insert(f.begin(), f.end());
+      for (const auto& f : w.new_faces) on_shell.insert(f.begin(), f.end());
+      bool lost = false;
+      for (u32 t : cavity)
+        for (u32 y : tets_[t]) lost |= y != v && !on_shell.count(y) && kind(y) != Kind::Interior;
+      if (lost) return false;
+      // The cavity as a front on local points.
+      Front front;
+      std::unordered_map<u32, u32> local;
+      std::vector<u32> global;
+      auto id = [&](u32 x) {
+        const auto [it, fresh] = local.try_emplace(x, static_cast<u32>(global.size()));
+        if (fresh) {
+          global.push_back(x);
+          front.points.push_back(points_[x]);
+        }
+        return VertexId(it->second);
+      };
+      std::vector<std::array<u32, 3>> faces;
+      for (const auto& [k, f] : shell) faces.push_back(f);
+      for (const auto& f : w.new_faces) faces.push_back(f);
+      std::sort(faces.begin(), faces.end());  // the same front, whatever the hash order
+      // A cavity that touches itself along an edge is no surface for the method.
+      std::unordered_map<std::uint64_t, int> edge_use;
+      for (const auto& f : faces)
+        for (int i = 0; i < 3; ++i) ++edge_use[edge_key(f[i], f[(i + 1) % 3])];
+      bool manifold = true;
+      for (const auto& [k, n] : edge_use) manifold &= n == 2;
+      if (!manifold) continue;
+      for (const auto& f : faces) front.triangles.push_back({{id(f[0]), id(f[1]), id(f[2])}, 0});
+      // The Delaunay method itself, nested once (a star inside a star's remeshing is not
+      // remeshed again), without refinement.
+      if (nesting_ > 0) return false;
+      VolumeResult r;
+      ++nesting_;
+      try {
+        DelaunayMeshOptions o;
+        o.refine_quality = 0;
+        o.max_steiner = 5 * front.points.size() + 50;
+        o.max_rounds = 30;
+        r = mesh_delaunay(front, o);
+      } catch (const std::exception&) {  // over its caps: the star stays as it is
+        r = {};
+        r.surface_kept = false;
+      }
+      --nesting_;
+      if (!r.surface_kept) continue;
+      if (!r.leftover.triangles.empty() || r.mesh.tets.empty()) continue;
+      // Checks: positive tets whose boundary is exactly the front.
+      std::vector<Point3> P = r.mesh.points;
+      std::unordered_map<FaceKey, int, FaceKeyHash> count;
+      bool ok = true;
+      for (const auto& T : r.mesh.tets) {
+        ok &= orient3d(P[T[0].value], P[T[1].value], P[T[2].value], P[T[3].value]) == Sign::Positive;
+        for (const auto& l : kTetFaces) ++count[face_key({T[l[0]].value, T[l[1]].value, T[l[2]].value})];
+      }
+      std::size_t ones = 0;
+      for (const auto& [k, n] : count) {
+        if (n == 1) ++ones;
+        else ok &= n == 2;
+      }
+      for (const auto& t : front.triangles) {
+        const auto it = count.find(face_key({t.v[0].value, t.v[1].value, t.v[2].value}));
+        ok &= it != count.end() && it->second == 1;
+      }
+      // The front's own faces, each once and outward: the tets must use them, not their flips.
+      for (const auto& T : r.mesh.tets)
+        for (const auto& l : kTetFaces) {
+          const std::array<u32, 3> f{T[l[0]].value, T[l[1]].value, T[l[2]].value};
+          if (count[face_key(f)] != 1) continue;
+          bool same = false;
+          for (const auto& t : front.triangles)
+            if (face_key({t.v[0].value, t.v[1].value, t.v[2].value}) == face_key(f)) {
+              const std::array<u32, 3> g{t.v[0].value, t.v[1].value, t.v[2].value};
+              same = (g[0] == f[0] && g[1] == f[1]) || (g[1] == f[0] && g[2] == f[1]) ||
+                     (g[2] == f[0] && g[0] == f[1]);
+            }
+          ok &= same;
+        }
+      if (!ok || ones != front.triangles.size()) continue;
+      // Commit: the cavity's tets go, the AFT's come (its new points are interior points).
+      for (u32 t : cavity) {
+        alive_[t] = false;
+        count_faces(tets_[t], -1);
+      }
+      for (const auto& f : w.fan) boundary_.erase(face_key(f));
+      for (std::size_t i = front.points.size(); i < P.size(); ++i) {
+        global.push_back(static_cast<u32>(points_.size()));
+        points_.push_back(P[i]);
+        vertex_tets_.emplace_back();
+      }
+      for (const auto& T : r.mesh.tets) {
+        const u32 t = static_cast<u32>(tets_.size());
+        tets_.push_back({global[T[0].value], global[T[1].value], global[T[2].value], global[T[3].value]});
+        alive_.push_back(true);
+        count_faces(tets_.back(), +1);
+        for (u32 y : tets_.back()) vertex_tets_[y].push_back(t);
+      }
+      for (const auto& f : w.new_faces) boundary_[face_key(f)] = f;
+      vertex_tets_[v].clear();
+      ++remeshed_;
+      return true;
+    }
+    return false;
+  }
+
+  /// Takes v off the surface by collapsing it onto a neighbour u that lies on every input face
+  /// v lies on (so on v's edge for a point on an edge): the tets on both go, the others on v
+  /// get u instead. Kept only if every changed tet stays positive (exact), no face gets more
+  /// than two tets, no surface face gets covered, and every new boundary face lies on an
+  /// input face. For points whose star has no kernel; v is no longer used.
+  bool collapse(u32 v) {
+    const u32 bv = base(v);
+    const std::vector<u32> on = r_.faces_of(bv);
+    if (on.empty()) return false;
+    std::vector<u32> star;
+    for (u32 t : vertex_tets_[v])
+      if (alive_[t]) star.push_back(t);
+    std::vector<std::pair<double, u32>> candidates;
+    for (u32 t : star)
+      for (u32 u : tets_[t]) {
+        if (u == v || kind(u) == Kind::Interior) continue;
+        bool all = true;
+        for (u32 g : on) all &= r_.on_face(base(u), g);
+        if (all) candidates.push_back({dist(points_[u], points_[v]), u});
+      }
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    auto has = [](const std::array<u32, 4>& T, u32 x) { return std::count(T.begin(), T.end(), x) > 0; };
+    for (const auto& [d, u] : candidates) {
+      std::vector<u32> gone, changed;
+      std::vector<std::array<u32, 4>> renamed;
+      bool ok = true;
+      for (u32 t : star) {
+        if (has(tets_[t], u)) {
+          gone.push_back(t);
+          continue;
+        }
+        std::array<u32, 4> T = tets_[t];
+        for (u32& x : T)
+          if (x == v) x = u;
+        if (orient3d(points_[T[0]], points_[T[1]], points_[T[2]], points_[T[3]]) != Sign::Positive) {
+          ok = false;
+          break;
+        }
+        changed.push_back(t);
+        renamed.push_back(T);
+      }
+      if (!ok) continue;
+      // The face counts after, on the faces that change.
+      std::unordered_map<FaceKey, int, FaceKeyHash> delta;
+      std::unordered_map<FaceKey, std::array<u32, 3>, FaceKeyHash> oriented;
+      for (u32 t : star)
+        for (const auto& l : kTetFaces) --delta[face_key({tets_[t][l[0]], tets_[t][l[1]], tets_[t][l[2]]})];
+      for (const auto& T : renamed)
+        for (const auto& l : kTetFaces) {
+          const std::array<u32, 3> f{T[l[0]], T[l[1]], T[l[2]]};
+          ++delta[face_key(f)];
+          oriented[face_key(f)] = f;
+        }
+      for (const auto& [k, dn] : delta) {
+        if (dn == 0) continue;
+        const auto it = face_count_.find(k);
+        const int before = it == face_count_.end() ? 0 : it->second, after = before + dn;
+        if (after > 2 || (before == 1 && after == 2)) {
+          ok = false;
+          break;
+        }
+        if (after == 1) {
+          const auto o = oriented.find(k);
+          if (o == oriented.end()) {  // an untouched tet's face would become boundary
+            ok = false;
+            break;
+          }
+          const auto& f = o->second;
+          if (input_face(f) == kNone) {
+            ok = false;
+            break;
+          }
+        }
+      }
+      if (!ok) continue;
+      // Commit.
+      for (u32 t : star) {
+        for (const auto& l : kTetFaces) boundary_.erase(face_key({tets_[t][l[0]], tets_[t][l[1]], tets_[t][l[2]]}));
+        count_faces(tets_[t], -1);
+      }
+      for (u32 t : gone) alive_[t] = false;
+      for (std::size_t i = 0; i < changed.size(); ++i) {
+        tets_[changed[i]] = renamed[i];
+        count_faces(renamed[i], +1);
+        vertex_tets_[u].push_back(changed[i]);
+      }
+      for (const auto& T : renamed)
+        for (const auto& l : kTetFaces) {
+          const std::array<u32, 3> f{T[l[0]], T[l[1]], T[l[2]]};
+          if (face_count_[face_key(f)] == 1) boundary_[face_key(f)] = f;
+        }
+      vertex_tets_[v].clear();
+      ++collapsed_;
+      return true;
+    }
+    return false;
   }
 
   void count_faces(const std::array<u32, 4>& t, int d) {
@@ -444,12 +720,19 @@ class Conformity {
   std::unordered_map<FaceKey, int, FaceKeyHash> face_count_;  // faces of the tets
   std::unordered_map<u32, u32> copy_of_;
   ConformityFailures fails_;
+  std::size_t collapsed_ = 0;  // points collapsed onto a neighbour
+  std::size_t remeshed_ = 0;   // points whose (grown) star was meshed afresh
+  static thread_local int nesting_;  // remesh_star() inside remesh_star()
+  std::unordered_map<u32, int> remesh_tries_;
+  bool last_resort_ = false;  // run()'s passes after moving alone made no progress
 
   static bool fail(std::size_t& counter) {
     ++counter;
     return false;
   }
 };
+
+thread_local int Conformity::nesting_ = 0;
 
 }  // namespace
 
@@ -459,6 +742,8 @@ Conformed conform(const Recovery& r, std::vector<std::array<u32, 4>> inside, con
   out.left = c.run();
   out.mesh = c.mesh(labels);
   out.copies = c.copies();
+  out.collapsed = c.collapsed();
+  out.remeshed = c.remeshed();
   out.failures = c.failures();
   return out;
 }

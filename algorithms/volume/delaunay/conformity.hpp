@@ -21,6 +21,8 @@ struct Conformed {
   TetMesh mesh;                 ///< on the recovery's vertices, then the copies made for wedges
   std::size_t left = 0;         ///< Steiner points that stay on the surface
   std::size_t copies = 0;       ///< points copied for a second wedge
+  std::size_t collapsed = 0;    ///< points collapsed onto a neighbour on the surface
+  std::size_t remeshed = 0;     ///< points whose star the AFT meshed afresh without them
   ConformityFailures failures;
 };
 

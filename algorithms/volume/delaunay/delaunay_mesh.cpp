@@ -69,12 +69,16 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
   const std::size_t left = conf.left;
   const TetMesh& m = conf.mesh;
 
-  // Back to the surface's numbering; Steiner points after its points.
-  std::vector<u32> to_global(m.points.size());
+  // Back to the surface's numbering; the Steiner points the tets use after its points (points
+  // collapsed or remeshed away are used by none).
+  std::vector<u32> to_global(m.points.size(), kNone);
+  std::vector<bool> used(m.points.size(), false);
+  for (const auto& t : m.tets)
+    for (VertexId x : t) used[x.value] = true;
   for (u32 i = 0; i < m.points.size(); ++i) {
     if (i < global.size()) {
       to_global[i] = global[i];
-    } else {
+    } else if (used[i]) {
       to_global[i] = static_cast<u32>(result.mesh.points.size());
       result.mesh.points.push_back(m.points[i]);
     }
@@ -94,6 +98,10 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
   s["steiner_on_faces"] = double(rec.steiner_faces());
   s["steiner_left_on_surface"] = double(left);
   s["steiner_copies"] = double(conf.copies);
+  s["steiner_collapsed"] = double(conf.collapsed);
+  s["steiner_stars_remeshed"] = double(conf.remeshed);
+  s["layered_faces"] = double(rec.layered_faces());
+  s["recovery_rounds"] = double(rec.rounds());
   s["refinement_points"] = double(refined);
   s["conformity_failed_fan"] = double(conf.failures.fan);
   s["conformity_failed_polygon"] = double(conf.failures.polygon);
@@ -183,9 +191,20 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
     TriangleSoup cavity;
     grow_cavity(r.mesh, r.leftover, layers, keep, cavity);
     whole = std::find(keep.begin(), keep.end(), true) == keep.end();  // the last try
+    // A cavity that needs more Steiner points than this is better grown than recovered: the
+    // AFT's thin leftovers can make recovery run on to its cap (couplingdown: 27,000 points in
+    // 28 s, then a collision; two layers more: 2,400 points in 1 s). The whole domain gets the
+    // full cap.
+    DelaunayMeshOptions o = delaunay;
+    if (!whole && o.max_steiner == 0) {
+      std::unordered_set<std::uint32_t> used;
+      for (const Triangle& t : cavity.triangles)
+        for (VertexId x : t.v) used.insert(x.value);
+      o.max_steiner = 5 * used.size() + 1000;
+    }
     VolumeResult d;
     try {
-      d = mesh_delaunay(cavity, delaunay);
+      d = mesh_delaunay(cavity, o);
     } catch (const std::runtime_error& e) {
       why = e.what();
       continue;

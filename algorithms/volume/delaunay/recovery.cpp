@@ -38,7 +38,11 @@ void Recovery::classify() {
     for (u32 i = 0; i < 4; ++i) {
       const auto& l = kTetFaces[i];
       const u32 g = face_of(v[l[0]], v[l[1]], v[l[2]]);
-      if (g == kNone || !in_cover(c, i, g)) continue;
+      if (g == kNone) continue;
+      if (!in_cover(c, i, g)) {
+        ++layered_faces_;  // counted from both cells, or from the one finite cell
+        continue;
+      }
       // A face of g's cover: a wall, its inner cell inside and its outer cell outside.
       surface_face.insert(face_key({v[l[0]], v[l[1]], v[l[2]]}));
       set(c, side_of(c, i, g) > 0 ? 1 : 2);

@@ -97,7 +97,7 @@ class Recovery {
   /// Geometry recovery: Steiner points until every input edge and face is a union of
   /// triangulation edges and faces.
   void recover() {
-    for (int round = 0;; ++round) {
+    for (int round = 0;; ++round, ++rounds_) {
       if (round >= max_rounds_)
         throw std::runtime_error("Delaunay method: geometry recovery did not finish in " +
                                  std::to_string(max_rounds_) + " rounds");
@@ -186,9 +186,52 @@ class Recovery {
   u32 owner(u32 v) const { return owner_[v]; }
   std::size_t steiner_edges() const { return steiner_edges_; }
   std::size_t steiner_faces() const { return steiner_faces_; }
+  /// Triangulation faces on input faces left out of their cover (the faces of flat cells'
+  /// upper layers), counted once per cell side in classify().
+  std::size_t layered_faces() const { return layered_faces_; }
+  int rounds() const { return rounds_; }
   const std::vector<std::array<u32, 3>>& faces() const { return faces_; }
 
  private:
+  /// A live cell on vertex a (kept up to date from the cells each insertion makes).
+  u32 cell_of(u32 a) {
+    if (vcell_.size() < dt_.points().size()) vcell_.resize(dt_.points().size(), kNone);
+    u32 c = vcell_[a];
+    const auto has = [&](u32 x) {
+      const auto& v = dt_.cells()[x].v;
+      return v[0] == a || v[1] == a || v[2] == a || v[3] == a;
+    };
+    if (c == kNone || !dt_.alive(c) || !has(c)) {
+      c = dt_.locate(dt_.points()[a]);
+      if (!has(c))  // cannot happen: a vertex lies in no cell's closure but its own
+        throw std::logic_error("Delaunay method: vertex " + std::to_string(a) + " is in no cell");
+      vcell_[a] = c;
+    }
+    return c;
+  }
+  void note_new_cells() {
+    if (vcell_.size() < dt_.points().size()) vcell_.resize(dt_.points().size(), kNone);
+    for (u32 n : dt_.new_cells())
+      for (u32 x : dt_.cells()[n].v)
+        if (x != Delaunay3::kInfinite) vcell_[x] = n;
+  }
+  /// Whether ab is a triangulation edge: a walk over the cells around a.
+  bool has_edge(u32 a, u32 b) {
+    const auto& cells = dt_.cells();
+    star_.clear();
+    star_.push_back(cell_of(a));
+    for (std::size_t i = 0; i < star_.size(); ++i) {
+      const auto& C = cells[star_[i]];
+      for (int j = 0; j < 4; ++j) {
+        if (C.v[j] == b) return true;
+        if (C.v[j] == a) continue;
+        const u32 n = C.adj[j] >> 2;  // across the face opposite v[j], which holds a
+        if (std::find(star_.begin(), star_.end(), n) == star_.end()) star_.push_back(n);
+      }
+    }
+    return false;
+  }
+
   u32 add_steiner(const Point3& p, Kind k, u32 owner) {
     if (steiner_edges_ + steiner_faces_ >= max_steiner_)
       throw std::runtime_error("Delaunay method: geometry recovery needed more than " +
@@ -201,24 +244,12 @@ class Recovery {
     kind_.push_back(k);
     owner_.push_back(owner);
     (k == Kind::OnEdge ? steiner_edges_ : steiner_faces_)++;
+    note_new_cells();
     return v;
-  }
-
-  std::unordered_set<std::uint64_t> dt_edges() const {
-    std::unordered_set<std::uint64_t> s;
-    s.reserve(dt_.cells().size() * 2);
-    for (u32 c = 0; c < dt_.cells().size(); ++c) {
-      if (!dt_.alive(c) || !dt_.finite(c)) continue;
-      const auto& v = dt_.cells()[c].v;
-      for (int i = 0; i < 4; ++i)
-        for (int j = i + 1; j < 4; ++j) s.insert(edge_key(v[i], v[j]));
-    }
-    return s;
   }
 
   /// Splits every subsegment missing from the triangulation; false when none is missing.
   bool split_missing_edges() {
-    const auto present = dt_edges();
     struct Split {
       u32 edge;
       double t;
@@ -228,7 +259,7 @@ class Recovery {
       const auto& pts = edge_points_[e];
       const double len = dist(dt_.points()[edges_[e][0]], dt_.points()[edges_[e][1]]);
       for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
-        if (present.count(edge_key(pts[i].second, pts[i + 1].second))) continue;
+        if (has_edge(pts[i].second, pts[i + 1].second)) continue;
         const double t0 = pts[i].first, t1 = pts[i + 1].first;
         double t = 0.5 * (t0 + t1);
         // Concentric shells: from an input vertex, split at a power of two, so that the splits
@@ -395,8 +426,8 @@ class Recovery {
 
   std::vector<std::array<u32, 3>> faces_;
   Delaunay3 dt_;
-  std::size_t max_steiner_ = 0, steiner_edges_ = 0, steiner_faces_ = 0;
-  int max_rounds_ = 0;
+  std::size_t max_steiner_ = 0, steiner_edges_ = 0, steiner_faces_ = 0, layered_faces_ = 0;
+  int max_rounds_ = 0, rounds_ = 0;
   std::vector<Kind> kind_;
   std::vector<u32> owner_;
   std::vector<std::uint8_t> label_;  // per cell: 1 inside, 2 outside
@@ -405,6 +436,8 @@ class Recovery {
   std::vector<std::vector<u32>> edge_faces_;
   std::vector<std::vector<std::pair<double, u32>>> edge_points_;  // (t, vertex), sorted by t
   std::vector<std::array<u32, 3>> face_edges_;
+  std::vector<u32> vcell_;  // per vertex: a live cell on it, or a stale hint
+  std::vector<u32> star_;   // has_edge()'s scratch
   std::vector<std::uint8_t> axis_;  // per input face: the coordinate dropped in projections
   std::vector<Sign> axis_sign_;      // and the face's orientation in that projection
 };
