@@ -156,6 +156,24 @@ TEST(AftDelaunay, MeshesWhatThePlainAftLeaves) {
   }
 }
 
+// The pipeline's last attempt is the Delaunay method on the input as given, so it fails only
+// where the method alone fails: on small prisms one layer of the AFT's tets already is the whole
+// domain, and the same surface renumbered by the cavity code lost the prism n = 12, h = 0.1,
+// seed 2, ry = 0.4 (Steiner points left on its surface). (All 48 prisms of the sweep above are
+// meshed; four here, the AFT on needle caps takes a second each.)
+TEST(AftDelaunay, FanPrisms) {
+  for (int n : {12})
+    for (double h : {0.1})
+      for (int seed = 0; seed < 4; ++seed)
+        for (double ry : {0.4}) {
+          const TriangleSoup s = test::fan_prism(n, h, seed, ry);
+          const VolumeResult r = mesh_aft_delaunay(s, AftOptions{});
+          const std::string what = "prism n " + std::to_string(n) + " h " + std::to_string(h) +
+                                   " seed " + std::to_string(seed) + " ry " + std::to_string(ry);
+          expect_certified(s, r, what.c_str());
+        }
+}
+
 TEST(AftDelaunay, NothingLeftNothingAdded) {
   const TriangleSoup s = make_icosphere(3);
   const VolumeResult aft = mesh_aft(s, AftOptions{});

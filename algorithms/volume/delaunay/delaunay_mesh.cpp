@@ -191,6 +191,9 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
     TriangleSoup cavity;
     grow_cavity(r.mesh, r.leftover, layers, keep, cavity);
     whole = std::find(keep.begin(), keep.end(), true) == keep.end();  // the last try
+    // The whole domain is the input itself, as given (the Delaunay method depends on the order
+    // of points and faces: so the pipeline fails only where `--mesher delaunay` fails too).
+    if (whole) cavity = surface;
     // A cavity that needs more Steiner points than this is better grown than recovered: the
     // AFT's thin leftovers can make recovery run on to its cap (couplingdown: 27,000 points in
     // 28 s, then a collision; two layers more: 2,400 points in 1 s). The whole domain gets the
