@@ -445,8 +445,9 @@ class Aft {
     // and points nearer the face and at the centre of the front points around are tried too:
     // that is what small leftover cavities need.
     auto propose = [&](const Point3& q, double keep) {
-      for (std::size_t i = 0; i < existing; ++i)
-        if (dist2(q, points_[candidates_[i].v]) < keep * keep) return;
+      // The front points among the candidates (sorting can put new points among the first ones).
+      for (const Candidate& k : candidates_)
+        if (k.v != new_id && dist2(q, k.p) < keep * keep) return;
       // Only the front points in the query ball were seen: the keep-off ball must lie in it.
       if (std::sqrt(dist2(q, C)) + keep > reach) return;
       candidates_.push_back({new_id, dist2(P, q), 0, q});
