@@ -327,6 +327,8 @@ class Conformity {
   /// surface, every tet is positive (exact) and their boundary is exactly the cavity's: then
   /// they fill the cavity. Interior points inside a grown cavity go; v is no longer used.
   bool remesh_star(u32 v, const Wedge& w) {
+    // The Delaunay method meshes the star, nested once: not inside its own remeshing of a star.
+    if (nesting_ > 0) return false;
     if (++remesh_tries_[v] > 2) return false;  // the passes after: mostly the same cavity again
     std::unordered_set<u32> cavity;
     std::unordered_map<FaceKey, std::array<u32, 3>, FaceKeyHash> shell;  // outward
@@ -386,9 +388,7 @@ class Conformity {
       for (const auto& [k, n] : edge_use) manifold &= n == 2;
       if (!manifold) continue;
       for (const auto& f : faces) front.triangles.push_back({{id(f[0]), id(f[1]), id(f[2])}, 0});
-      // The Delaunay method itself, nested once (a star inside a star's remeshing is not
-      // remeshed again), without refinement.
-      if (nesting_ > 0) return false;
+      // The Delaunay method itself, without refinement.
       VolumeResult r;
       ++nesting_;
       try {
@@ -404,39 +404,42 @@ class Conformity {
       --nesting_;
       if (!r.surface_kept) continue;
       if (!r.leftover.triangles.empty() || r.mesh.tets.empty()) continue;
-      // Checks: positive tets whose boundary is exactly the front.
+      // Checks: positive tets whose boundary is exactly the front, each face once and outward
+      // (the tets use the front's faces, not their flips).
+      std::unordered_map<FaceKey, int, FaceKeyHash> front_side;
+      for (const auto& t : front.triangles) {
+        int o;
+        const FaceKey k = face_key({t.v[0].value, t.v[1].value, t.v[2].value}, o);
+        front_side[k] = o;
+      }
       std::vector<Point3> P = r.mesh.points;
-      std::unordered_map<FaceKey, int, FaceKeyHash> count;
+      std::unordered_map<FaceKey, int, FaceKeyHash> count, side;
       bool ok = true;
       for (const auto& T : r.mesh.tets) {
         ok &= orient3d(P[T[0].value], P[T[1].value], P[T[2].value], P[T[3].value]) == Sign::Positive;
-        for (const auto& l : kTetFaces) ++count[face_key({T[l[0]].value, T[l[1]].value, T[l[2]].value})];
+        for (const auto& l : kTetFaces) {
+          int o;
+          const FaceKey k = face_key({T[l[0]].value, T[l[1]].value, T[l[2]].value}, o);
+          ++count[k];
+          side[k] = o;
+        }
       }
       std::size_t ones = 0;
       for (const auto& [k, n] : count) {
-        if (n == 1) ++ones;
-        else ok &= n == 2;
+        if (n == 1) {
+          ++ones;
+          const auto it = front_side.find(k);
+          ok &= it != front_side.end() && it->second == side[k];
+        } else {
+          ok &= n == 2;
+        }
       }
-      for (const auto& t : front.triangles) {
-        const auto it = count.find(face_key({t.v[0].value, t.v[1].value, t.v[2].value}));
+      for (const auto& [k, o] : front_side) {
+        const auto it = count.find(k);
         ok &= it != count.end() && it->second == 1;
       }
-      // The front's own faces, each once and outward: the tets must use them, not their flips.
-      for (const auto& T : r.mesh.tets)
-        for (const auto& l : kTetFaces) {
-          const std::array<u32, 3> f{T[l[0]].value, T[l[1]].value, T[l[2]].value};
-          if (count[face_key(f)] != 1) continue;
-          bool same = false;
-          for (const auto& t : front.triangles)
-            if (face_key({t.v[0].value, t.v[1].value, t.v[2].value}) == face_key(f)) {
-              const std::array<u32, 3> g{t.v[0].value, t.v[1].value, t.v[2].value};
-              same = (g[0] == f[0] && g[1] == f[1]) || (g[1] == f[0] && g[2] == f[1]) ||
-                     (g[2] == f[0] && g[0] == f[1]);
-            }
-          ok &= same;
-        }
       if (!ok || ones != front.triangles.size()) continue;
-      // Commit: the cavity's tets go, the AFT's come (its new points are interior points).
+      // Commit: the cavity's tets go, the nested method's come (its new points are interior).
       for (u32 t : cavity) {
         alive_[t] = false;
         count_faces(tets_[t], -1);
@@ -598,18 +601,9 @@ class Conformity {
       if (poly.size() > fan.size() + 1) return false;
     }
     if (poly.size() != fan.size() + (next.count(poly.back()) ? 0 : 1)) return false;
-    // The projection plane: drop the axis of the input face's largest normal component.
-    const auto& F = r_.faces()[g];
-    const auto& P0 = r_.dt().points();
-    const Point3 n = normal(P0[F[0]], P0[F[1]], P0[F[2]]);
-    const int axis = std::fabs(n.x) >= std::fabs(n.y) && std::fabs(n.x) >= std::fabs(n.z) ? 0
-                     : std::fabs(n.y) >= std::fabs(n.z)                                 ? 1
-                                                                                        : 2;
-    auto proj = [&](u32 x) {
-      const Point3& p = points_[x];
-      return axis == 0 ? Point2{p.y, p.z} : axis == 1 ? Point2{p.z, p.x} : Point2{p.x, p.y};
-    };
-    const Sign sense = orient2d(proj(F[0]), proj(F[1]), proj(F[2]));
+    // In the input face's projection plane (the recovery's).
+    auto proj = [&](u32 x) { return r_.project(g, points_[x]); };
+    const Sign sense = r_.projected_sense(g);
     if (sense == Sign::Zero) return false;
     auto turn = [&](u32 a, u32 b, u32 c) {
       const Sign s = orient2d(proj(a), proj(b), proj(c));

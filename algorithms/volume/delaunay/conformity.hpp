@@ -22,7 +22,7 @@ struct Conformed {
   std::size_t left = 0;         ///< Steiner points that stay on the surface
   std::size_t copies = 0;       ///< points copied for a second wedge
   std::size_t collapsed = 0;    ///< points collapsed onto a neighbour on the surface
-  std::size_t remeshed = 0;     ///< points whose star the AFT meshed afresh without them
+  std::size_t remeshed = 0;     ///< points whose star was meshed afresh without them
   ConformityFailures failures;
 };
 

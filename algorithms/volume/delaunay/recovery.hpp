@@ -87,10 +87,8 @@ class Recovery {
       const Point3 n = normal(pts[faces[f][0]], pts[faces[f][1]], pts[faces[f][2]]);
       const double ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z);
       axis_[f] = ax >= ay && ax >= az ? 0 : ay >= az ? 1 : 2;
-      const auto proj = [&](const Point3& p) {
-        return axis_[f] == 0 ? Point2{p.y, p.z} : axis_[f] == 1 ? Point2{p.z, p.x} : Point2{p.x, p.y};
-      };
-      axis_sign_[f] = orient2d(proj(pts[faces[f][0]]), proj(pts[faces[f][1]]), proj(pts[faces[f][2]]));
+      axis_sign_[f] = orient2d(project(f, pts[faces[f][0]]), project(f, pts[faces[f][1]]),
+                               project(f, pts[faces[f][2]]));
     }
   }
 
@@ -155,6 +153,12 @@ class Recovery {
       if (!on_face(w, g)) return false;
     return true;
   }
+  /// p projected on input face g's dominant plane (the axis of g's largest normal component
+  /// dropped), and g's orientation there (Zero for a face degenerate in it).
+  Point2 project(u32 g, const Point3& p) const {
+    return axis_[g] == 0 ? Point2{p.y, p.z} : axis_[g] == 1 ? Point2{p.z, p.x} : Point2{p.x, p.y};
+  }
+  Sign projected_sense(u32 g) const { return axis_sign_[g]; }
   /// For face i of cell c, lying on input face g: +1 when c is on g's inner side, -1 when on
   /// its outer side, 0 when the face is degenerate in g's projection. Exact: the face's
   /// orientation (outward from c) against g's, both projected on g's dominant plane.
@@ -162,12 +166,7 @@ class Recovery {
     const auto& P = dt_.points();
     const auto& v = dt_.cells()[c].v;
     const auto& l = kTetFaces[i];
-    const int ax = axis_[g];
-    auto proj = [&](u32 w) {
-      const Point3& p = P[w];
-      return ax == 0 ? Point2{p.y, p.z} : ax == 1 ? Point2{p.z, p.x} : Point2{p.x, p.y};
-    };
-    const Sign s = orient2d(proj(v[l[0]]), proj(v[l[1]]), proj(v[l[2]]));
+    const Sign s = orient2d(project(g, P[v[l[0]]]), project(g, P[v[l[1]]]), project(g, P[v[l[2]]]));
     if (s == Sign::Zero) return 0;
     return s == axis_sign_[g] ? 1 : -1;
   }
