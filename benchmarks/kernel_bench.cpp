@@ -293,6 +293,7 @@ void bench_ours(benchmark::State& state, const Workload<D, A>& w, Call call, Pre
   const auto n = static_cast<double>(st.calls(kind));
   auto share = [&](tetfront::Layer l) { return n == 0 ? 0.0 : st.at(kind, l) / n; };
   state.counters["fallback"] = st.fallback_rate(kind);
+  state.counters["adaptive"] = share(tetfront::Layer::Adaptive);
   state.counters["expansion"] = share(tetfront::Layer::Expansion);
   state.counters["gmp"] = share(tetfront::Layer::Gmp);
   state.counters["perturbation"] = share(tetfront::Layer::Perturbation);
@@ -405,7 +406,8 @@ class RatioReporter : public benchmark::BenchmarkReporter {
         s << p << ' ' << f << ": ours " << std::setprecision(to < 100 ? 2 : 1) << to
           << " ns, cgal_epick " << std::setprecision(tc < 100 ? 2 : 1) << tc << " ns, ratio "
           << std::setprecision(2) << to / tc << "  | ours fallback " << std::setprecision(1)
-          << 100 * counter("fallback") << "% (expansion " << 100 * counter("expansion")
+          << 100 * counter("fallback") << "% (adaptive " << 100 * counter("adaptive")
+          << "%, expansion " << 100 * counter("expansion")
           << "%, gmp " << 100 * counter("gmp") << "%, perturbation "
           << 100 * counter("perturbation") << "%)";
         const auto a = agreements().find(std::string(p) + " " + f);

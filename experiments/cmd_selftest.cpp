@@ -154,12 +154,13 @@ int selftest(const Args& args) {
   if (!quiet || failures) {
     std::printf("tetfront selftest: seed %llu, %zu random + %zu near-degenerate cases per predicate\n\n",
                 static_cast<unsigned long long>(seed), cases, cases);
-    std::printf("%-13s %8s %10s %8s %8s %10s %8s %12s\n", "predicate", "cases", "mismatch",
-                "zeros", "filter", "expansion", "gmp", "perturbation");
+    std::printf("%-13s %8s %10s %8s %8s %9s %10s %8s %12s\n", "predicate", "cases", "mismatch",
+                "zeros", "filter", "adaptive", "expansion", "gmp", "perturbation");
     for (const Row& r : rows)
-      std::printf("%-13s %8zu %10zu %8zu %8llu %10llu %8llu %12llu\n", r.name.c_str(), r.cases,
-                  r.mismatches, r.zeros,
+      std::printf("%-13s %8zu %10zu %8zu %8llu %9llu %10llu %8llu %12llu\n", r.name.c_str(),
+                  r.cases, r.mismatches, r.zeros,
                   static_cast<unsigned long long>(r.layers.at(r.kind, Layer::Filter)),
+                  static_cast<unsigned long long>(r.layers.at(r.kind, Layer::Adaptive)),
                   static_cast<unsigned long long>(r.layers.at(r.kind, Layer::Expansion)),
                   static_cast<unsigned long long>(r.layers.at(r.kind, Layer::Gmp)),
                   static_cast<unsigned long long>(r.layers.at(r.kind, Layer::Perturbation)));

@@ -52,6 +52,119 @@ inline void two_product(double a, double b, double& x, double& y) {
 #endif
 }
 
+inline void fast_two_sum(double a, double b, double& x, double& y) {
+  x = a + b;
+  y = b - (x - a);
+}
+
+// The array forms of the two operations everything else is built from. Expansions are arrays
+// of components by increasing magnitude, zeros eliminated; each returns the length it wrote.
+
+/// Shewchuk's fast_expansion_sum_zeroelim: h = e + f (h holds elen + flen; not e or f).
+inline int expansion_sum(const double* ev, int elen, const double* fv, int flen, double* h) {
+  if (elen == 0) {
+    std::copy(fv, fv + flen, h);
+    return flen;
+  }
+  if (flen == 0) {
+    std::copy(ev, ev + elen, h);
+    return elen;
+  }
+  int n = 0, ei = 0, fi = 0;
+  double q, qnew, hh;
+  double enow = ev[0], fnow = fv[0];
+  if ((fnow > enow) == (fnow > -enow)) {
+    q = enow;
+    enow = ++ei < elen ? ev[ei] : 0;
+  } else {
+    q = fnow;
+    fnow = ++fi < flen ? fv[fi] : 0;
+  }
+  if (ei < elen && fi < flen) {
+    if ((fnow > enow) == (fnow > -enow)) {
+      fast_two_sum(enow, q, qnew, hh);
+      enow = ++ei < elen ? ev[ei] : 0;
+    } else {
+      fast_two_sum(fnow, q, qnew, hh);
+      fnow = ++fi < flen ? fv[fi] : 0;
+    }
+    q = qnew;
+    if (hh != 0) h[n++] = hh;
+    while (ei < elen && fi < flen) {
+      if ((fnow > enow) == (fnow > -enow)) {
+        two_sum(q, enow, qnew, hh);
+        enow = ++ei < elen ? ev[ei] : 0;
+      } else {
+        two_sum(q, fnow, qnew, hh);
+        fnow = ++fi < flen ? fv[fi] : 0;
+      }
+      q = qnew;
+      if (hh != 0) h[n++] = hh;
+    }
+  }
+  while (ei < elen) {
+    two_sum(q, enow, qnew, hh);
+    enow = ++ei < elen ? ev[ei] : 0;
+    q = qnew;
+    if (hh != 0) h[n++] = hh;
+  }
+  while (fi < flen) {
+    two_sum(q, fnow, qnew, hh);
+    fnow = ++fi < flen ? fv[fi] : 0;
+    q = qnew;
+    if (hh != 0) h[n++] = hh;
+  }
+  if (q != 0 || n == 0) h[n++] = q;
+  if (n == 1 && h[0] == 0) n = 0;
+  return n;
+}
+
+/// Shewchuk's scale_expansion_zeroelim: h = e * b (h holds 2 elen; not e).
+inline int expansion_scale(const double* ev, int elen, double b, double* h) {
+  if (elen == 0 || b == 0) return 0;
+  int n = 0;
+  double q, sum, hh, p1, p0;
+  two_product(ev[0], b, q, hh);
+  if (hh != 0) h[n++] = hh;
+  for (int i = 1; i < elen; ++i) {
+    two_product(ev[i], b, p1, p0);
+    two_sum(q, p0, sum, hh);
+    if (hh != 0) h[n++] = hh;
+    fast_two_sum(p1, sum, q, hh);
+    if (hh != 0) h[n++] = hh;
+  }
+  if (q != 0 || n == 0) h[n++] = q;
+  if (n == 1 && h[0] == 0) n = 0;
+  return n;
+}
+
+/// Shewchuk's compress, in place: the same value as a nonadjacent expansion, usually much
+/// shorter. Returns the new length; no zero components.
+inline int expansion_compress(double* h, int n) {
+  if (n <= 1) return n;
+  int bottom = n - 1;
+  double q = h[bottom];
+  for (int i = n - 2; i >= 0; --i) {
+    double qnew, qq;
+    fast_two_sum(q, h[i], qnew, qq);
+    if (qq != 0) {
+      h[bottom--] = qnew;
+      q = qq;
+    } else {
+      q = qnew;
+    }
+  }
+  int top = 0;
+  for (int i = bottom + 1; i < n; ++i) {
+    double qnew, qq;
+    fast_two_sum(h[i], q, qnew, qq);
+    if (qq != 0) h[top++] = qq;
+    q = qnew;
+  }
+  if (q != 0) h[top++] = q;
+  return top;
+}
+
 class Expansion {
  public:
   static constexpr int kCapacity = 384;
@@ -93,61 +206,10 @@ class Expansion {
     return r;
   }
 
-  // Shewchuk's fast_expansion_sum_zeroelim.
   friend Expansion operator+(const Expansion& e, const Expansion& f) {
-    if (e.n_ == 0) return f;
-    if (f.n_ == 0) return e;
     if (e.n_ + f.n_ > kCapacity) throw ExpansionCapacity{};
     Expansion h;
-    const double* ev = e.v_;
-    const double* fv = f.v_;
-    const int elen = e.n_, flen = f.n_;
-    int ei = 0, fi = 0;
-    double q, qnew, hh;
-    double enow = ev[0], fnow = fv[0];
-    if ((fnow > enow) == (fnow > -enow)) {
-      q = enow;
-      enow = ++ei < elen ? ev[ei] : 0;
-    } else {
-      q = fnow;
-      fnow = ++fi < flen ? fv[fi] : 0;
-    }
-    if (ei < elen && fi < flen) {
-      if ((fnow > enow) == (fnow > -enow)) {
-        fast_two_sum(enow, q, qnew, hh);
-        enow = ++ei < elen ? ev[ei] : 0;
-      } else {
-        fast_two_sum(fnow, q, qnew, hh);
-        fnow = ++fi < flen ? fv[fi] : 0;
-      }
-      q = qnew;
-      if (hh != 0) h.v_[h.n_++] = hh;
-      while (ei < elen && fi < flen) {
-        if ((fnow > enow) == (fnow > -enow)) {
-          two_sum(q, enow, qnew, hh);
-          enow = ++ei < elen ? ev[ei] : 0;
-        } else {
-          two_sum(q, fnow, qnew, hh);
-          fnow = ++fi < flen ? fv[fi] : 0;
-        }
-        q = qnew;
-        if (hh != 0) h.v_[h.n_++] = hh;
-      }
-    }
-    while (ei < elen) {
-      two_sum(q, enow, qnew, hh);
-      enow = ++ei < elen ? ev[ei] : 0;
-      q = qnew;
-      if (hh != 0) h.v_[h.n_++] = hh;
-    }
-    while (fi < flen) {
-      two_sum(q, fnow, qnew, hh);
-      fnow = ++fi < flen ? fv[fi] : 0;
-      q = qnew;
-      if (hh != 0) h.v_[h.n_++] = hh;
-    }
-    if (q != 0 || h.n_ == 0) h.v_[h.n_++] = q;
-    if (h.n_ == 1 && h.v_[0] == 0) h.n_ = 0;
+    h.n_ = expansion_sum(e.v_, e.n_, f.v_, f.n_, h.v_);
     return h;
   }
 
@@ -165,55 +227,15 @@ class Expansion {
   }
 
  private:
-  static void fast_two_sum(double a, double b, double& x, double& y) {
-    x = a + b;
-    y = b - (x - a);
-  }
-
-  // Shewchuk's scale_expansion_zeroelim: this * b.
   Expansion scaled(double b) const {
     Expansion h;
-    double q, sum, hh, p1, p0;
-    two_product(v_[0], b, q, hh);
-    if (hh != 0) h.v_[h.n_++] = hh;
-    for (int i = 1; i < n_; ++i) {
-      two_product(v_[i], b, p1, p0);
-      two_sum(q, p0, sum, hh);
-      if (hh != 0) h.v_[h.n_++] = hh;
-      fast_two_sum(p1, sum, q, hh);
-      if (hh != 0) h.v_[h.n_++] = hh;
-    }
-    if (q != 0) h.v_[h.n_++] = q;
+    h.n_ = expansion_scale(v_, n_, b, h.v_);
     return h;
   }
 
-  // Shewchuk's compress: the same value in a nonadjacent expansion, usually much shorter.
   Expansion compressed() const {
-    if (n_ <= 1) return *this;
-    Expansion h;
-    double g[kCapacity];
-    int bottom = n_ - 1;
-    double q = v_[bottom];
-    for (int i = n_ - 2; i >= 0; --i) {
-      double qnew, qq;
-      fast_two_sum(q, v_[i], qnew, qq);
-      if (qq != 0) {
-        g[bottom--] = qnew;
-        q = qq;
-      } else {
-        q = qnew;
-      }
-    }
-    int top = 0;
-    for (int i = bottom + 1; i < n_; ++i) {
-      double qnew, qq;
-      fast_two_sum(g[i], q, qnew, qq);
-      if (qq != 0) g[top++] = qq;
-      q = qnew;
-    }
-    g[top++] = q;
-    for (int i = 0; i < top; ++i)
-      if (g[i] != 0) h.v_[h.n_++] = g[i];
+    Expansion h = *this;
+    h.n_ = expansion_compress(h.v_, h.n_);
     return h;
   }
 

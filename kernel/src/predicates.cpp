@@ -18,6 +18,7 @@ namespace tetfront {
 namespace {
 
 using detail::Expansion;
+using detail::two_product;
 
 // ---- the determinants, once for every number type ----
 
@@ -148,6 +149,160 @@ constexpr std::array<std::array<int, 2>, 12> kInspherePairs{{{0, 12},
                                                              {10, 13},
                                                              {11, 14}}};
 
+// ---- insphere from the rounded differences (Shewchuk's stage B, our own error bound) ----
+
+// a*b - c*d exactly, as an expansion of at most 4 components.
+int two_two_diff(double a, double b, double c, double d, double* h) {
+  double p[2], m[2];
+  two_product(a, b, p[1], p[0]);
+  two_product(c, d, m[1], m[0]);
+  m[0] = -m[0];
+  m[1] = -m[1];
+  // Drop a zero low part: expansion_sum wants zero-free inputs.
+  const int pn = p[0] == 0 ? 1 : 2, mn = m[0] == 0 ? 1 : 2;
+  return detail::expansion_sum(p + 2 - pn, p[1] == 0 ? 0 : pn, m + 2 - mn, m[1] == 0 ? 0 : mn,
+                               h);
+}
+
+// h = sum of s_i * e_i for three expansions e_i of length <= 4 (h holds 24).
+int three_scaled(const double* e0, int n0, double s0, const double* e1, int n1, double s1,
+                 const double* e2, int n2, double s2, double* h) {
+  double t0[8], t1[8], t2[8], u[16];
+  const int k0 = detail::expansion_scale(e0, n0, s0, t0);
+  const int k1 = detail::expansion_scale(e1, n1, s1, t1);
+  const int k2 = detail::expansion_scale(e2, n2, s2, t2);
+  const int ku = detail::expansion_sum(t0, k0, t1, k1, u);
+  return detail::expansion_sum(u, ku, t2, k2, h);
+}
+
+// h = sign * m * (x^2 + y^2 + z^2) for an expansion m of length <= 24 (h holds 288). Both
+// factors are compressed first (24 components rarely hold more than 4 nonadjacent ones).
+int lifted(double* m, int n, double x, double y, double z, double sign, double* h) {
+  double sx[2], sy[2], sz[2], sxy[4], lift[6];
+  two_product(sign * x, x, sx[1], sx[0]);
+  two_product(sign * y, y, sy[1], sy[0]);
+  two_product(sign * z, z, sz[1], sz[0]);
+  auto trim = [](double* e) { return e[1] == 0 ? 0 : (e[0] == 0 ? 1 : 2); };
+  auto start = [](double* e) { return e[0] == 0 ? e + 1 : e; };
+  const int nxy = detail::expansion_sum(start(sx), trim(sx), start(sy), trim(sy), sxy);
+  const int nl = detail::expansion_compress(
+      lift, detail::expansion_sum(sxy, nxy, start(sz), trim(sz), lift));
+  n = detail::expansion_compress(m, n);
+  if (nl == 0 || n == 0) return 0;
+  double part[48], acc[2][288];
+  int na = detail::expansion_scale(m, n, lift[0], acc[0]);
+  int cur = 0;
+  for (int i = 1; i < nl; ++i) {
+    const int np = detail::expansion_scale(m, n, lift[i], part);
+    na = detail::expansion_sum(acc[cur], na, part, np, acc[1 - cur]);
+    cur = 1 - cur;
+  }
+  std::copy(acc[cur], acc[cur] + na, h);
+  return na;
+}
+
+// The determinant of the rows (p - e, |p - e|^2), p = a..d, evaluated exactly from the rounded
+// differences. Each difference a - e rounds to (a - e)(1 + delta), |delta| <= u = 2^-53, so each
+// of the 72 degree-5 monomials is off by a factor 1 / prod(1 + delta_i) in [(1+u)^-5, (1-u)^-5]:
+// |det - det_rounded| <= ((1-u)^-5 - 1) * P, where P is the sum of the monomials' magnitudes
+// (the permanent). The exact value of det_rounded decides when it exceeds that bound, or always
+// when no difference was rounded. Returns false when undecided; the caller then evaluates the
+// exact differences. Requires the inputs in the expansion range of degree 5 (no underflow).
+bool insphere_det_rounded(const std::array<double, 15>& c, int& sign) {
+  double d[12];
+  bool exact = true;
+  for (int i = 0; i < 12; ++i) {
+    const double p = c[i], q = c[12 + i % 3];
+    double x, y;
+    detail::two_diff(p, q, x, y);
+    d[i] = x;
+    exact &= y == 0;
+  }
+  const double aex = d[0], aey = d[1], aez = d[2], bex = d[3], bey = d[4], bez = d[5];
+  const double cex = d[6], cey = d[7], cez = d[8], dex = d[9], dey = d[10], dez = d[11];
+  double ab[4], bc[4], cd[4], da[4], ac[4], bd[4];
+  const int nab = two_two_diff(aex, bey, bex, aey, ab);
+  const int nbc = two_two_diff(bex, cey, cex, bey, bc);
+  const int ncd = two_two_diff(cex, dey, dex, cey, cd);
+  const int nda = two_two_diff(dex, aey, aex, dey, da);
+  const int nac = two_two_diff(aex, cey, cex, aey, ac);
+  const int nbd = two_two_diff(bex, dey, dex, bey, bd);
+  double abc[24], bcd[24], cda[24], dab[24];
+  const int nabc = three_scaled(bc, nbc, aez, ac, nac, -bez, ab, nab, cez, abc);
+  const int nbcd = three_scaled(cd, ncd, bez, bd, nbd, -cez, bc, nbc, dez, bcd);
+  const int ncda = three_scaled(da, nda, cez, ac, nac, dez, cd, ncd, aez, cda);
+  const int ndab = three_scaled(ab, nab, dez, bd, nbd, aez, da, nda, bez, dab);
+  double t1[288], t2[288], t3[288], t4[288], s12[576], s34[576], det[1152];
+  const int n1 = lifted(abc, nabc, dex, dey, dez, 1, t1);
+  const int n2 = lifted(dab, ndab, cex, cey, cez, -1, t2);
+  const int n3 = lifted(cda, ncda, bex, bey, bez, 1, t3);
+  const int n4 = lifted(bcd, nbcd, aex, aey, aez, -1, t4);
+  const int n12 = detail::expansion_sum(t1, n1, t2, n2, s12);
+  const int n34 = detail::expansion_sum(t3, n3, t4, n4, s34);
+  const int n = detail::expansion_sum(s12, n12, s34, n34, det);
+  const int s = n == 0 ? 0 : (det[n - 1] > 0 ? 1 : -1);
+  if (exact) {
+    sign = s;
+    return true;
+  }
+  // The permanent in floating point: positive terms only, each rounding relative <= u, 8 deep.
+  auto perm2 = [](double p, double q, double r, double t) {
+    return std::fabs(p * q) + std::fabs(r * t);
+  };
+  const double pab = perm2(aex, bey, bex, aey), pbc = perm2(bex, cey, cex, bey);
+  const double pcd = perm2(cex, dey, dex, cey), pda = perm2(dex, aey, aex, dey);
+  const double pac = perm2(aex, cey, cex, aey), pbd = perm2(bex, dey, dex, bey);
+  const double pabc = std::fabs(aez) * pbc + std::fabs(bez) * pac + std::fabs(cez) * pab;
+  const double pbcd = std::fabs(bez) * pcd + std::fabs(cez) * pbd + std::fabs(dez) * pbc;
+  const double pcda = std::fabs(cez) * pda + std::fabs(dez) * pac + std::fabs(aez) * pcd;
+  const double pdab = std::fabs(dez) * pab + std::fabs(aez) * pbd + std::fabs(bez) * pda;
+  auto lift = [](double x, double y, double z) { return x * x + y * y + z * z; };
+  const double permanent = lift(dex, dey, dez) * pabc + lift(cex, cey, cez) * pdab +
+                           lift(bex, bey, bez) * pcda + lift(aex, aey, aez) * pbcd;
+  // Both bounds below assume no rounding underflows; far below any mesh's scale, leave it to
+  // the exact layers.
+  if (!(permanent >= 0x1p-900)) return false;
+  // |value| >= |top| - (sum of the other components' magnitudes), for an expansion h of n.
+  auto decides = [](const double* h, int len, double bound) {
+    if (len == 0) return false;
+    double rest = 0;
+    for (int i = 0; i + 1 < len; ++i) rest += std::fabs(h[i]);
+    return std::fabs(h[len - 1]) * (1 - 0x1p-40) > bound + rest * (1 + 0x1p-40);
+  };
+  // Stage B: ((1-u)^-5 - 1) < 5.0001 u; the permanent's own rounding (<= 11 u relative) and
+  // that of this bound are covered by rounding the factor up to 6 u.
+  if (decides(det, n, 6 * 0x1p-53 * permanent)) {
+    sign = s;
+    return true;
+  }
+  // Stage C: the first-order effect of the tails t = d - d~, |t_i| <= u |d~_i|. Each monomial
+  // prod (d~_i + t_i) = prod d~_i + sum_i t_i prod_{k != i} d~_k + r, |r| <= 10.001 u^2 |m~|.
+  // The first-order sum L is the formula's derivative in the direction t, evaluated in floating
+  // point by forward differentiation: 11 operations deep, so off by <= 11.001 u times the same
+  // sum in magnitudes, which is <= 5 u P. In all |det - (det~ + L_fp)| <= 65.02 u^2 P; the
+  // factor 80 covers the permanent's rounding.
+  struct Dual {
+    double v, t;
+    Dual operator+(const Dual& o) const { return {v + o.v, t + o.t}; }
+    Dual operator-(const Dual& o) const { return {v - o.v, t - o.t}; }
+    Dual operator*(const Dual& o) const { return {v * o.v, t * o.v + v * o.t}; }
+  };
+  std::array<Dual, 12> dual;
+  for (int i = 0; i < 12; ++i) {
+    double x, y;
+    detail::two_diff(c[i], c[12 + i % 3], x, y);
+    dual[i] = {x, y};
+  }
+  const double first = insphere_formula(dual).t;
+  double corrected[1153];
+  const int nc = detail::expansion_sum(det, n, &first, first == 0 ? 0 : 1, corrected);
+  if (decides(corrected, nc, 80 * 0x1p-106 * permanent + 0x1p-1060)) {
+    sign = corrected[nc - 1] > 0 ? 1 : -1;
+    return true;
+  }
+  return false;
+}
+
 Sign orient3d_exact_layer(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
                           Layer& layer) {
   const std::array<double, 12> v{a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z};
@@ -160,6 +315,14 @@ Sign insphere_exact_layer(const Point3& a, const Point3& b, const Point3& c, con
                           const Point3& e, Layer& layer) {
   const std::array<double, 15> v{a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z,
                                  d.x, d.y, d.z, e.x, e.y, e.z};
+  require_finite(v);
+  if (in_expansion_range(v, 5)) {
+    int det = 0;
+    if (insphere_det_rounded(v, det)) {
+      layer = Layer::Adaptive;
+      return static_cast<Sign>(-det);
+    }
+  }
   return -exact_sign(v, kInspherePairs, 5, [](const auto& x) { return insphere_formula(x); },
                      layer);
 }

@@ -184,6 +184,7 @@ TEST(Predicates, InsphereNearDegenerate) {
   report_layers(PredicateKind::Insphere);
   EXPECT_EQ(t.mismatches, 0u);
   EXPECT_GT(t.zeros, kDegenerateCases / 20);
+  EXPECT_GT(predicate_stats().at(PredicateKind::Insphere, Layer::Adaptive), 0u);
   EXPECT_GT(predicate_stats().at(PredicateKind::Insphere, Layer::Expansion), 0u);
   EXPECT_GT(predicate_stats().at(PredicateKind::Insphere, Layer::Gmp), 0u);
 }

@@ -1,4 +1,5 @@
-// Counters of which layer of a predicate decided its sign (filter, expansion, GMP, perturbation).
+// Counters of which layer of a predicate decided its sign (filter, adaptive, expansion, GMP,
+// perturbation).
 //
 // The counters are thread-local and never synchronised: each thread counts its own calls, and
 // predicate_stats() reads the calling thread's counters. Reset before, read after a measured run.
@@ -11,7 +12,9 @@
 namespace tetfront {
 
 enum class PredicateKind : int { Orient2d = 0, Orient3d, Incircle, Insphere, InsphereSos, Count };
-enum class Layer : int { Filter = 0, Expansion, Gmp, Perturbation, Count };
+// Adaptive: the determinant evaluated exactly from the rounded coordinate differences, decided
+// by a tight error bound (or exactly when no difference was rounded); insphere only.
+enum class Layer : int { Filter = 0, Adaptive, Expansion, Gmp, Perturbation, Count };
 
 constexpr std::string_view name(PredicateKind k) {
   constexpr std::array<std::string_view, 5> names{"orient2d", "orient3d", "incircle", "insphere",
@@ -19,7 +22,8 @@ constexpr std::string_view name(PredicateKind k) {
   return names[static_cast<int>(k)];
 }
 constexpr std::string_view name(Layer l) {
-  constexpr std::array<std::string_view, 4> names{"filter", "expansion", "gmp", "perturbation"};
+  constexpr std::array<std::string_view, 5> names{"filter", "adaptive", "expansion", "gmp",
+                                                  "perturbation"};
   return names[static_cast<int>(l)];
 }
 
