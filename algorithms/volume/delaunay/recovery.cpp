@@ -89,6 +89,18 @@ std::size_t Recovery::refine(double q_bad, std::size_t max_points) {
       if (label_[x] != 1) return false;
     return true;
   };
+  // A circumcentre outside the domain's box lies in no inside cell, so its cavity would be
+  // refused anyway; skip it before the walk. Flat cells put theirs at 1e15 and beyond, where
+  // locating it and testing the cells on the way took most of the time (hinge.stl).
+  Point3 lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+  for (u32 c = 0; c < cells.size(); ++c) {
+    if (!dt_.alive(c) || label_[c] != 1) continue;
+    for (u32 v : cells[c].v) {
+      const Point3& q = dt_.points()[v];
+      lo = {std::min(lo.x, q.x), std::min(lo.y, q.y), std::min(lo.z, q.z)};
+      hi = {std::max(hi.x, q.x), std::max(hi.y, q.y), std::max(hi.z, q.z)};
+    }
+  }
   std::size_t added = 0;
   for (std::size_t i = 0; i < queue.size() && added < max_points; ++i) {
     const auto [c, was] = queue[i];
@@ -106,7 +118,9 @@ std::size_t Recovery::refine(double q_bad, std::size_t max_points) {
     const Point3 x{a.x + (uu * vw.x + vv * wu.x + ww * uv.x) / det,
                    a.y + (uu * vw.y + vv * wu.y + ww * uv.y) / det,
                    a.z + (uu * vw.z + vv * wu.z + ww * uv.z) / det};
-    if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z)) continue;
+    if (!(x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z &&
+          x.z <= hi.z))
+      continue;  // also NaN and infinity
     const u32 p = dt_.insert_if(x, inside, c);
     if (p == Delaunay3::kNone) continue;
     kind_.push_back(Kind::Interior);
