@@ -681,6 +681,20 @@ class Conformity {
     Point3 x;
     const double depth = deepest_point(planes, points_[v], R, x);
     if (!(depth > 0)) return false;
+    auto positive = [&](const Point3& y) {
+      for (const auto& f : opp)
+        if (orient3d(points_[f[0]], points_[f[1]], points_[f[2]], y) != Sign::Positive)
+          return false;
+      return true;
+    };
+    // A depth within the planes' rounding (about 1e-16 R) is hardly a kernel: on hinge.stl 89%
+    // of these failed the exact test after the whole search (which took 85% of the time of the
+    // conformity step). Test the deepest point alone: no tet on it can be better than 1e-14.
+    if (!(depth > 1e-14 * R)) {
+      if (!positive(x)) return false;
+      out = x;
+      return true;
+    }
     double wx = worst(x);
     double step = INFINITY;
     for (const auto& f : opp)
@@ -699,8 +713,7 @@ class Conformity {
       if (wb > wx) x = best, wx = wb;
       else step *= 0.5;
     }
-    for (const auto& f : opp)
-      if (orient3d(points_[f[0]], points_[f[1]], points_[f[2]], x) != Sign::Positive) return false;
+    if (!positive(x)) return false;
     out = x;
     return true;
   }
