@@ -149,7 +149,27 @@ constexpr std::array<std::array<int, 2>, 12> kInspherePairs{{{0, 12},
                                                              {10, 13},
                                                              {11, 14}}};
 
-// ---- insphere from the rounded differences (Shewchuk's stage B, our own error bound) ----
+// ---- the adaptive layer: determinants from the rounded differences (Shewchuk's stages B
+// and C, our own error bounds) ----
+
+// A value with its first-order perturbation: the formulas evaluated on these give, in .t, the
+// directional derivative (forward differentiation) of the determinant along the tails.
+struct Dual {
+  double v, t;
+  Dual operator+(const Dual& o) const { return {v + o.v, t + o.t}; }
+  Dual operator-(const Dual& o) const { return {v - o.v, t - o.t}; }
+  Dual operator*(const Dual& o) const { return {v * o.v, t * o.v + v * o.t}; }
+};
+
+// Whether the expansion h (length len) is certainly farther from zero than bound: |value| >=
+// |top| - (sum of the other components' magnitudes); len <= 1200 keeps the sum's rounding
+// below 2^-40 relative.
+bool expansion_decides(const double* h, int len, double bound) {
+  if (len == 0) return false;
+  double rest = 0;
+  for (int i = 0; i + 1 < len; ++i) rest += std::fabs(h[i]);
+  return std::fabs(h[len - 1]) * (1 - 0x1p-40) > bound + rest * (1 + 0x1p-40);
+}
 
 // a*b - c*d exactly, as an expansion of at most 4 components.
 int two_two_diff(double a, double b, double c, double d, double* h) {
@@ -262,16 +282,9 @@ bool insphere_det_rounded(const std::array<double, 15>& c, int& sign) {
   // Both bounds below assume no rounding underflows; far below any mesh's scale, leave it to
   // the exact layers.
   if (!(permanent >= 0x1p-900)) return false;
-  // |value| >= |top| - (sum of the other components' magnitudes), for an expansion h of n.
-  auto decides = [](const double* h, int len, double bound) {
-    if (len == 0) return false;
-    double rest = 0;
-    for (int i = 0; i + 1 < len; ++i) rest += std::fabs(h[i]);
-    return std::fabs(h[len - 1]) * (1 - 0x1p-40) > bound + rest * (1 + 0x1p-40);
-  };
   // Stage B: ((1-u)^-5 - 1) < 5.0001 u; the permanent's own rounding (<= 11 u relative) and
   // that of this bound are covered by rounding the factor up to 6 u.
-  if (decides(det, n, 6 * 0x1p-53 * permanent)) {
+  if (expansion_decides(det, n, 6 * 0x1p-53 * permanent)) {
     sign = s;
     return true;
   }
@@ -281,12 +294,6 @@ bool insphere_det_rounded(const std::array<double, 15>& c, int& sign) {
   // point by forward differentiation: 11 operations deep, so off by <= 11.001 u times the same
   // sum in magnitudes, which is <= 5 u P. In all |det - (det~ + L_fp)| <= 65.02 u^2 P; the
   // factor 80 covers the permanent's rounding.
-  struct Dual {
-    double v, t;
-    Dual operator+(const Dual& o) const { return {v + o.v, t + o.t}; }
-    Dual operator-(const Dual& o) const { return {v - o.v, t - o.t}; }
-    Dual operator*(const Dual& o) const { return {v * o.v, t * o.v + v * o.t}; }
-  };
   std::array<Dual, 12> dual;
   for (int i = 0; i < 12; ++i) {
     double x, y;
@@ -296,7 +303,53 @@ bool insphere_det_rounded(const std::array<double, 15>& c, int& sign) {
   const double first = insphere_formula(dual).t;
   double corrected[1153];
   const int nc = detail::expansion_sum(det, n, &first, first == 0 ? 0 : 1, corrected);
-  if (decides(corrected, nc, 80 * 0x1p-106 * permanent + 0x1p-1060)) {
+  if (expansion_decides(corrected, nc, 80 * 0x1p-106 * permanent + 0x1p-1060)) {
+    sign = corrected[nc - 1] > 0 ? 1 : -1;
+    return true;
+  }
+  return false;
+}
+
+// det[b - a, c - a, d - a] from the rounded differences, the same way as insphere's: exact when
+// no difference was rounded; else each of the 6 degree-3 monomials is off by a factor in
+// [(1+u)^-3, (1-u)^-3], so |det - det~| <= 3.0001 u P (bound 4 u P with the permanent's
+// rounding); else with the first-order tail terms, 7 operations deep: |det - (det~ + L_fp)| <=
+// (7.001 * 3 + 3.001) u^2 P, bound 32 u^2 P. False when undecided.
+bool orient3d_det_rounded(const std::array<double, 12>& c, int& sign) {
+  double d[9], t[9];
+  bool exact = true;
+  for (int i = 0; i < 9; ++i) {
+    detail::two_diff(c[3 + i], c[i % 3], d[i], t[i]);
+    exact &= t[i] == 0;
+  }
+  const double bax = d[0], bay = d[1], baz = d[2], cax = d[3], cay = d[4], caz = d[5];
+  const double dax = d[6], day = d[7], daz = d[8];
+  double m1[4], m2[4], m3[4], det[24];
+  const int n1 = two_two_diff(cay, daz, caz, day, m1);
+  const int n2 = two_two_diff(day, baz, daz, bay, m2);
+  const int n3 = two_two_diff(bay, caz, baz, cay, m3);
+  const int n = three_scaled(m1, n1, bax, m2, n2, cax, m3, n3, dax, det);
+  const int s = n == 0 ? 0 : (det[n - 1] > 0 ? 1 : -1);
+  if (exact) {
+    sign = s;
+    return true;
+  }
+  const double permanent =
+      std::fabs(bax) * (std::fabs(cay * daz) + std::fabs(caz * day)) +
+      std::fabs(cax) * (std::fabs(day * baz) + std::fabs(daz * bay)) +
+      std::fabs(dax) * (std::fabs(bay * caz) + std::fabs(baz * cay));
+  if (!(permanent >= 0x1p-900)) return false;
+  if (expansion_decides(det, n, 4 * 0x1p-53 * permanent)) {
+    sign = s;
+    return true;
+  }
+  std::array<Dual, 9> dual;
+  for (int i = 0; i < 9; ++i) dual[i] = {d[i], t[i]};
+  const double first = orient3d_formula(dual[0], dual[1], dual[2], dual[3], dual[4], dual[5],
+                                        dual[6], dual[7], dual[8]).t;
+  double corrected[25];
+  const int nc = detail::expansion_sum(det, n, &first, first == 0 ? 0 : 1, corrected);
+  if (expansion_decides(corrected, nc, 32 * 0x1p-106 * permanent + 0x1p-1060)) {
     sign = corrected[nc - 1] > 0 ? 1 : -1;
     return true;
   }
@@ -306,6 +359,14 @@ bool insphere_det_rounded(const std::array<double, 15>& c, int& sign) {
 Sign orient3d_exact_layer(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
                           Layer& layer) {
   const std::array<double, 12> v{a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z};
+  require_finite(v);
+  if (in_expansion_range(v, 3)) {
+    int det = 0;
+    if (orient3d_det_rounded(v, det)) {
+      layer = Layer::Adaptive;
+      return static_cast<Sign>(det);
+    }
+  }
   return exact_sign(v, kOrient3dPairs, 3, [](const auto& x) {
     return orient3d_formula(x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8]);
   }, layer);

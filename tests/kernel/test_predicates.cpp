@@ -124,6 +124,7 @@ TEST(Predicates, Orient3dNearDegenerate) {
   report_layers(PredicateKind::Orient3d);
   EXPECT_EQ(t.mismatches, 0u);
   EXPECT_GT(t.zeros, kDegenerateCases / 20);
+  EXPECT_GT(predicate_stats().at(PredicateKind::Orient3d, Layer::Adaptive), 0u);
   EXPECT_GT(predicate_stats().at(PredicateKind::Orient3d, Layer::Expansion), 0u);
   EXPECT_GT(predicate_stats().at(PredicateKind::Orient3d, Layer::Gmp), 0u);
 }

@@ -13,7 +13,7 @@ namespace tetfront {
 
 enum class PredicateKind : int { Orient2d = 0, Orient3d, Incircle, Insphere, InsphereSos, Count };
 // Adaptive: the determinant evaluated exactly from the rounded coordinate differences, decided
-// by a tight error bound (or exactly when no difference was rounded); insphere only.
+// by a tight error bound (or exactly when no difference was rounded); orient3d and insphere.
 enum class Layer : int { Filter = 0, Adaptive, Expansion, Gmp, Perturbation, Count };
 
 constexpr std::string_view name(PredicateKind k) {
