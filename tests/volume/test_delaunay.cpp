@@ -200,15 +200,15 @@ TEST(Delaunay3, InsertIfLeavesARefusedPointOut) {
   Delaunay3 dt(pts);
   const auto before = canonical(dt.finite_tets());
   std::size_t seen = 0;
-  const Delaunay3::CavityFilter refuse = [&](std::span<const std::uint32_t> cavity) {
-    seen = cavity.size();
+  const Delaunay3::CellFilter refuse = [&](std::uint32_t) {
+    ++seen;
     return false;
   };
   EXPECT_EQ(dt.insert_if({0.9, 1.1, 0.7}, refuse), Delaunay3::kNone);
   EXPECT_GT(seen, 0u);
   EXPECT_EQ(canonical(dt.finite_tets()), before);
   EXPECT_EQ(dt.points().size(), pts.size());
-  const Delaunay3::CavityFilter accept = [](std::span<const std::uint32_t>) { return true; };
+  const Delaunay3::CellFilter accept = [](std::uint32_t) { return true; };
   EXPECT_EQ(dt.insert_if(pts[5], accept), Delaunay3::kNone);  // a duplicate
   const std::uint32_t v = dt.insert_if({0.9, 1.1, 0.7}, accept);
   EXPECT_EQ(v, pts.size());

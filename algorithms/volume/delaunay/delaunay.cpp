@@ -166,11 +166,11 @@ std::uint32_t Delaunay3::insert(const Point3& p, std::uint32_t hint) {
   return v;
 }
 
-std::uint32_t Delaunay3::insert_if(const Point3& p, const CavityFilter& accept, std::uint32_t hint) {
+std::uint32_t Delaunay3::insert_if(const Point3& p, const CellFilter& allowed, std::uint32_t hint) {
   if (cells_.empty()) throw std::logic_error("Delaunay3::insert_if: the triangulation is not started");
   const auto idx = static_cast<std::uint32_t>(points_.size());
   points_.push_back(p);
-  const std::uint32_t v = insert_vertex(idx, hint, &accept);
+  const std::uint32_t v = insert_vertex(idx, hint, &allowed);
   if (v != idx) {
     points_.pop_back();
     return kNone;
@@ -178,7 +178,7 @@ std::uint32_t Delaunay3::insert_if(const Point3& p, const CavityFilter& accept, 
   return v;
 }
 
-std::uint32_t Delaunay3::insert_vertex(std::uint32_t idx, std::uint32_t hint, const CavityFilter* accept) {
+std::uint32_t Delaunay3::insert_vertex(std::uint32_t idx, std::uint32_t hint, const CellFilter* allowed) {
   const Point3 p = points_[idx];
   const std::uint32_t start = locate(p, hint);
   if (finite(start))
@@ -194,6 +194,7 @@ std::uint32_t Delaunay3::insert_vertex(std::uint32_t idx, std::uint32_t hint, co
   stack_.assign(1, start);
   cavity_.clear();
   boundary_.clear();
+  if (allowed && !(*allowed)(start)) return kNone;
   mark_[start] = in;
   while (!stack_.empty()) {
     const std::uint32_t x = stack_.back();
@@ -204,6 +205,7 @@ std::uint32_t Delaunay3::insert_vertex(std::uint32_t idx, std::uint32_t hint, co
       if (mark_[n] == in) continue;
       if (mark_[n] != out) {
         if (conflict(n, p)) {
+          if (allowed && !(*allowed)(n)) return kNone;
           mark_[n] = in;
           stack_.push_back(n);
           continue;
@@ -213,7 +215,6 @@ std::uint32_t Delaunay3::insert_vertex(std::uint32_t idx, std::uint32_t hint, co
       boundary_.emplace_back(x, j);
     }
   }
-  if (accept && !(*accept)(cavity_)) return kNone;
   ++stats_.inserted;
   stats_.conflict_cells += cavity_.size();
 

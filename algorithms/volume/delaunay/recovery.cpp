@@ -84,11 +84,7 @@ std::size_t Recovery::refine(double q_bad, std::size_t max_points) {
   std::vector<std::pair<u32, std::array<u32, 4>>> queue;
   for (u32 c = 0; c < cells.size(); ++c)
     if (dt_.alive(c) && label_[c] == 1 && q_of(c) < q_bad) queue.push_back({c, cells[c].v});
-  const Delaunay3::CavityFilter inside = [&](std::span<const u32> cavity) {
-    for (u32 x : cavity)
-      if (label_[x] != 1) return false;
-    return true;
-  };
+  const Delaunay3::CellFilter inside = [&](u32 x) { return label_[x] == 1; };
   // A circumcentre outside the domain's box lies in no inside cell, so its cavity would be
   // refused anyway; skip it before the walk. Flat cells put theirs at 1e15 and beyond, where
   // locating it and testing the cells on the way took most of the time (hinge.stl).

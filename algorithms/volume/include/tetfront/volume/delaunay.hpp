@@ -51,11 +51,12 @@ class Delaunay3 {
   /// triangulation to be started (four affinely independent points). `hint`: a cell to walk from.
   std::uint32_t insert(const Point3& p, std::uint32_t hint = kNone);
 
-  /// Decides on the cells a new point would replace (its cavity, which holds the located cell).
-  using CavityFilter = std::function<bool(std::span<const std::uint32_t> cavity)>;
-  /// Inserts p unless `accept` refuses its cavity or p equals a vertex; kNone then, and the
-  /// triangulation is unchanged.
-  std::uint32_t insert_if(const Point3& p, const CavityFilter& accept, std::uint32_t hint = kNone);
+  /// Decides whether a cell may be replaced by a new point (be in its cavity).
+  using CellFilter = std::function<bool(std::uint32_t cell)>;
+  /// Inserts p unless `allowed` refuses a cell of its cavity (asked as the cavity grows, from
+  /// the located cell on, so that a refusal ends the search) or p equals a vertex; kNone then,
+  /// and the triangulation is unchanged.
+  std::uint32_t insert_if(const Point3& p, const CellFilter& allowed, std::uint32_t hint = kNone);
   /// The cells the last insertion made.
   const std::vector<std::uint32_t>& new_cells() const { return made_; }
 
@@ -77,7 +78,7 @@ class Delaunay3 {
  private:
   void start(std::span<const Point3> pts, std::span<const std::uint32_t> order);
   /// Inserts points_[idx]; returns idx, or the vertex equal to it (idx then stays unused).
-  std::uint32_t insert_vertex(std::uint32_t idx, std::uint32_t hint, const CavityFilter* accept = nullptr);
+  std::uint32_t insert_vertex(std::uint32_t idx, std::uint32_t hint, const CellFilter* allowed = nullptr);
   bool conflict(std::uint32_t c, const Point3& p) const;
   std::uint32_t new_cell();
 
