@@ -661,9 +661,22 @@ class Conformity {
     for (const auto& f : w.new_faces) opp.push_back({f[0], f[1], f[2]});
     // tets (f1, f0, f2, v') positive <=> orient3d(f0, f1, f2, v') < 0; flip to the same sense:
     for (std::size_t i = w.tets.size(); i < opp.size(); ++i) std::swap(opp[i][1], opp[i][2]);
-    auto worst = [&](const Point3& x) {
+    // The worst quality at x, or, as soon as it is known to be <= floor, some value <= floor
+    // (the search only asks whether a point beats the best so far). The face that was the
+    // worst last time is tried first: the minimum does not depend on the order.
+    std::size_t first = 0;
+    auto worst = [&](const Point3& x, double floor = -INFINITY) {
       double q = INFINITY;
-      for (const auto& f : opp) q = std::min(q, quality(points_[f[0]], points_[f[1]], points_[f[2]], x));
+      for (std::size_t k = 0; k < opp.size(); ++k) {
+        const std::size_t i = k == 0 ? first : (k == first ? 0 : k);
+        const auto& f = opp[i];
+        const double qi = quality(points_[f[0]], points_[f[1]], points_[f[2]], x);
+        if (qi < q) q = qi;
+        if (q <= floor) {
+          first = i;
+          break;
+        }
+      }
       return q;
     };
     // Start from the deepest point of the half-spaces (the kernel of the new star), then
@@ -707,7 +720,7 @@ class Conformity {
       double wb = wx;
       for (const Point3& d : dirs) {
         const Point3 y{x.x + step * d.x, x.y + step * d.y, x.z + step * d.z};
-        const double wy = worst(y);
+        const double wy = worst(y, wb);
         if (wy > wb) wb = wy, best = y;
       }
       if (wb > wx) x = best, wx = wb;
