@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "tetfront/kernel/predicates.hpp"
+
 namespace tetfront {
 namespace {
 
@@ -38,6 +40,13 @@ double quality(const Point3& a, const Point3& b, const Point3& c, const Point3& 
     }
   if (sum == 0) return 0;
   return 36.0 * std::sqrt(2.0) * signed_volume(a, b, c, d) / sum;
+}
+
+double quality_exact_sign(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
+  const Sign s = orient3d(a, b, c, d);
+  if (s == Sign::Zero) return 0;
+  const double q = std::fabs(quality(a, b, c, d));
+  return s == Sign::Positive ? q : -q;
 }
 
 std::array<double, 6> dihedral_angles(const Point3& a, const Point3& b, const Point3& c,

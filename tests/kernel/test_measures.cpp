@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include "check/generators.hpp"
+#include "check/oracle.hpp"
+#include "support/random.hpp"
 #include "tetfront/kernel/measures.hpp"
 
 namespace tetfront {
@@ -29,6 +32,35 @@ TEST(Measures, InvertedAndFlat) {
   EXPECT_EQ(quality(a, b, c, d), 0.0);
   EXPECT_EQ(radius_ratio(a, b, c, d), 0.0);
   EXPECT_EQ(quality(a, a, a, a), 0.0);
+}
+
+// Near-flat tetrahedra (points on a plane up to rounding, some perturbed by ulps): the
+// floating-point volume gets the orientation wrong on some, quality_exact_sign never.
+TEST(Measures, QualityExactSignFollowsTheOracle) {
+  auto rng = test::seeded_rng(21);
+  std::size_t wrong_fp = 0, wrong_exact = 0, magnitude = 0, zeros = 0, out_of_range = 0;
+  for (int i = 0; i < 100000; ++i) {
+    const auto p = check::finish(rng, check::near_plane(rng, 4));
+    const Sign truth = check::oracle_orient3d(p[0], p[1], p[2], p[3]);
+    const double q = quality(p[0], p[1], p[2], p[3]);
+    const double qe = quality_exact_sign(p[0], p[1], p[2], p[3]);
+    // The generator also scales to 1e-150 and 1e150, where q itself under- or overflows.
+    if (truth != Sign::Zero && !(std::isfinite(q) && q != 0)) {
+      ++out_of_range;
+      continue;
+    }
+    const Sign fp = q > 0 ? Sign::Positive : q < 0 ? Sign::Negative : Sign::Zero;
+    const Sign ex = qe > 0 ? Sign::Positive : qe < 0 ? Sign::Negative : Sign::Zero;
+    wrong_fp += fp != truth;
+    wrong_exact += ex != truth;
+    zeros += truth == Sign::Zero;
+    magnitude += truth != Sign::Zero && std::fabs(qe) != std::fabs(q);
+  }
+  EXPECT_EQ(wrong_exact, 0u);
+  EXPECT_EQ(magnitude, 0u);
+  EXPECT_GT(wrong_fp, 0u) << "the generator should make tets whose rounded volume has the wrong sign";
+  EXPECT_GT(zeros, 0u);
+  EXPECT_LT(out_of_range, 50000u);
 }
 
 TEST(Measures, RightCornerTetrahedron) {

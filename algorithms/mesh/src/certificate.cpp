@@ -286,7 +286,7 @@ QualityReport quality_report(const TetMesh& m) {
   Sum q_sum;
   for (const auto& v : m.tets) {
     const Point3 &a = m.point(v[0]), &b = m.point(v[1]), &c = m.point(v[2]), &d = m.point(v[3]);
-    const double q = quality(a, b, c, d);
+    const double q = quality_exact_sign(a, b, c, d);
     r.q_min = std::min(r.q_min, q);
     q_sum.add(q);
     double threshold = 0.1;

@@ -197,8 +197,8 @@ void write_vtu(Out& o, const MeshView& m) {
   if (m.volume) {
     o << "<DataArray type=\"Float64\" Name=\"quality\" format=\"ascii\">\n";
     for (const auto& t : m.tets)
-      o << quality(m.points[t[0].index()], m.points[t[1].index()], m.points[t[2].index()],
-                   m.points[t[3].index()])
+      o << quality_exact_sign(m.points[t[0].index()], m.points[t[1].index()],
+                              m.points[t[2].index()], m.points[t[3].index()])
         << '\n';
     for (std::size_t i = 0; i < nf; ++i) o << "0\n";
     o << "</DataArray>\n";

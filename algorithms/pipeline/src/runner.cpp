@@ -18,7 +18,8 @@ constexpr int kHistogramBins = 32;  // log10 q in [-8, 0], a quarter decade each
 std::vector<std::size_t> log_q_histogram(const TetMesh& m) {
   std::vector<std::size_t> h(kHistogramBins + 1, 0);
   for (const auto& t : m.tets) {
-    const double q = quality(m.point(t[0]), m.point(t[1]), m.point(t[2]), m.point(t[3]));
+    const double q =
+        quality_exact_sign(m.point(t[0]), m.point(t[1]), m.point(t[2]), m.point(t[3]));
     if (!(q > 1e-8)) {
       ++h[0];
       continue;

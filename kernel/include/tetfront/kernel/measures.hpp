@@ -15,6 +15,11 @@ double signed_volume(const Point3& a, const Point3& b, const Point3& c, const Po
 /// 1 for the regular tetrahedron, 0 for a flat one, negative for an inverted one.
 double quality(const Point3& a, const Point3& b, const Point3& c, const Point3& d);
 
+/// q_T with its sign decided exactly (orient3d): the magnitude is quality()'s, the sign is
+/// the true orientation's, and a flat tetrahedron gives exactly 0. For reports of a mesh, where
+/// a valid flat sliver must not show as inverted because its volume rounded below zero.
+double quality_exact_sign(const Point3& a, const Point3& b, const Point3& c, const Point3& d);
+
 /// The six interior dihedral angles in radians, at the edges ab, ac, ad, bc, bd, cd.
 /// A degenerate tetrahedron gives angles of 0 or pi at its flat edges.
 std::array<double, 6> dihedral_angles(const Point3& a, const Point3& b, const Point3& c,
