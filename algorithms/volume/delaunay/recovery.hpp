@@ -210,9 +210,10 @@ class Recovery {
   }
   void note_new_cells() {
     if (vcell_.size() < dt_.points().size()) vcell_.resize(dt_.points().size(), kNone);
+    if (touched_.size() < dt_.points().size()) touched_.resize(dt_.points().size(), 1);
     for (u32 n : dt_.new_cells())
       for (u32 x : dt_.cells()[n].v)
-        if (x != Delaunay3::kInfinite) vcell_[x] = n;
+        if (x != Delaunay3::kInfinite) vcell_[x] = n, touched_[x] = 1;
   }
   /// Whether ab is a triangulation edge: a walk over the cells around a.
   bool has_edge(u32 a, u32 b) {
@@ -254,11 +255,20 @@ class Recovery {
       double t;
     };
     std::vector<Split> splits;
+    // An edge ab appears or disappears only with new cells on both a and b. A subsegment of two
+    // vertices older than the last check was there then (else it was split), so unless both
+    // its ends have been on a new cell since, it still is.
+    if (touched_.size() < dt_.points().size()) touched_.resize(dt_.points().size(), 1);
+    const u32 old = checked_points_;
+    auto changed = [&](u32 a, u32 b) {
+      return a >= old || b >= old || (touched_[a] && touched_[b]);
+    };
     for (u32 e = 0; e < edges_.size(); ++e) {
       const auto& pts = edge_points_[e];
       const double len = dist(dt_.points()[edges_[e][0]], dt_.points()[edges_[e][1]]);
       for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
-        if (has_edge(pts[i].second, pts[i + 1].second)) continue;
+        const u32 a = pts[i].second, b = pts[i + 1].second;
+        if (!changed(a, b) || has_edge(a, b)) continue;
         const double t0 = pts[i].first, t1 = pts[i + 1].first;
         double t = 0.5 * (t0 + t1);
         // Concentric shells: from an input vertex, split at a power of two, so that the splits
@@ -272,6 +282,8 @@ class Recovery {
         splits.push_back({e, t});
       }
     }
+    std::fill(touched_.begin(), touched_.end(), 0);
+    checked_points_ = static_cast<u32>(dt_.points().size());
     for (const Split& s : splits) {
       const Point3 p = lerp(dt_.points()[edges_[s.edge][0]], dt_.points()[edges_[s.edge][1]], s.t);
       const u32 v = add_steiner(p, Kind::OnEdge, s.edge);
@@ -437,6 +449,8 @@ class Recovery {
   std::vector<std::array<u32, 3>> face_edges_;
   std::vector<u32> vcell_;  // per vertex: a live cell on it, or a stale hint
   std::vector<u32> star_;   // has_edge()'s scratch
+  std::vector<std::uint8_t> touched_;  // per vertex: on a new cell since the last edge check
+  u32 checked_points_ = 0;             // the vertices at the last edge check
   std::vector<std::uint8_t> axis_;  // per input face: the coordinate dropped in projections
   std::vector<Sign> axis_sign_;      // and the face's orientation in that projection
 };
