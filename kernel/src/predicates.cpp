@@ -171,6 +171,17 @@ bool expansion_decides(const double* h, int len, double bound) {
   return std::fabs(h[len - 1]) * (1 - 0x1p-40) > bound + rest * (1 + 0x1p-40);
 }
 
+// Stage C's decision: the sign of det~ (an expansion of n <= 1152 components) plus the
+// first-order term, when that sum is farther from zero than bound.
+bool corrected_decides(const double* det, int n, double first, double bound, int& sign) {
+  double corrected[1153];
+  corrected[0] = 0;  // (written by expansion_sum; GCC cannot see that through the loops)
+  const int nc = detail::expansion_sum(det, n, &first, first == 0 ? 0 : 1, corrected);
+  if (!expansion_decides(corrected, nc, bound)) return false;
+  sign = corrected[nc - 1] > 0 ? 1 : -1;
+  return true;
+}
+
 // a*b - c*d exactly, as an expansion of at most 4 components.
 int two_two_diff(double a, double b, double c, double d, double* h) {
   double p[2], m[2];
@@ -229,14 +240,11 @@ int lifted(double* m, int n, double x, double y, double z, double sign, double* 
 // when no difference was rounded. Returns false when undecided; the caller then evaluates the
 // exact differences. Requires the inputs in the expansion range of degree 5 (no underflow).
 bool insphere_det_rounded(const std::array<double, 15>& c, int& sign) {
-  double d[12];
+  double d[12], t[12];
   bool exact = true;
   for (int i = 0; i < 12; ++i) {
-    const double p = c[i], q = c[12 + i % 3];
-    double x, y;
-    detail::two_diff(p, q, x, y);
-    d[i] = x;
-    exact &= y == 0;
+    detail::two_diff(c[i], c[12 + i % 3], d[i], t[i]);
+    exact &= t[i] == 0;
   }
   const double aex = d[0], aey = d[1], aez = d[2], bex = d[3], bey = d[4], bez = d[5];
   const double cex = d[6], cey = d[7], cez = d[8], dex = d[9], dey = d[10], dez = d[11];
@@ -295,19 +303,9 @@ bool insphere_det_rounded(const std::array<double, 15>& c, int& sign) {
   // sum in magnitudes, which is <= 5 u P. In all |det - (det~ + L_fp)| <= 65.02 u^2 P; the
   // factor 80 covers the permanent's rounding.
   std::array<Dual, 12> dual;
-  for (int i = 0; i < 12; ++i) {
-    double x, y;
-    detail::two_diff(c[i], c[12 + i % 3], x, y);
-    dual[i] = {x, y};
-  }
-  const double first = insphere_formula(dual).t;
-  double corrected[1153];
-  const int nc = detail::expansion_sum(det, n, &first, first == 0 ? 0 : 1, corrected);
-  if (expansion_decides(corrected, nc, 80 * 0x1p-106 * permanent + 0x1p-1060)) {
-    sign = corrected[nc - 1] > 0 ? 1 : -1;
-    return true;
-  }
-  return false;
+  for (int i = 0; i < 12; ++i) dual[i] = {d[i], t[i]};
+  return corrected_decides(det, n, insphere_formula(dual).t,
+                           80 * 0x1p-106 * permanent + 0x1p-1060, sign);
 }
 
 // det[b - a, c - a, d - a] from the rounded differences, the same way as insphere's: exact when
@@ -347,13 +345,7 @@ bool orient3d_det_rounded(const std::array<double, 12>& c, int& sign) {
   for (int i = 0; i < 9; ++i) dual[i] = {d[i], t[i]};
   const double first = orient3d_formula(dual[0], dual[1], dual[2], dual[3], dual[4], dual[5],
                                         dual[6], dual[7], dual[8]).t;
-  double corrected[25];
-  const int nc = detail::expansion_sum(det, n, &first, first == 0 ? 0 : 1, corrected);
-  if (expansion_decides(corrected, nc, 32 * 0x1p-106 * permanent + 0x1p-1060)) {
-    sign = corrected[nc - 1] > 0 ? 1 : -1;
-    return true;
-  }
-  return false;
+  return corrected_decides(det, n, first, 32 * 0x1p-106 * permanent + 0x1p-1060, sign);
 }
 
 Sign orient3d_exact_layer(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
