@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 #include <gmpxx.h>
 
@@ -106,13 +107,31 @@ bool in_expansion_range(const std::array<double, N>& c, int degree) {
 Sign sign_of(const Expansion& e) { return static_cast<Sign>(e.sign()); }
 Sign sign_of(const mpz_class& z) { return static_cast<Sign>(sgn(z)); }
 
+// No adaptive layer (orient2d, incircle).
+struct NoRounded {};
+
 // Evaluate a determinant of coordinate differences: `pairs` lists (minuend, subtrahend) indices
-// into the coordinate array; the formula takes the differences in that order.
-template <std::size_t N, std::size_t D, class Formula>
+// into the coordinate array; the formula takes the differences in that order. `rounded`, when
+// given, is the adaptive layer: rounded(d, t, exact, sign) gets the rounded differences d, their
+// tails t and whether all tails are zero, and returns true when it decided the determinant's sign.
+template <std::size_t N, std::size_t D, class Formula, class Rounded = NoRounded>
 Sign exact_sign(const std::array<double, N>& c, const std::array<std::array<int, 2>, D>& pairs,
-                int degree, Formula formula, Layer& layer) {
+                int degree, Formula formula, Layer& layer, Rounded rounded = {}) {
   require_finite(c);
   if (in_expansion_range(c, degree)) {
+    if constexpr (!std::is_same_v<Rounded, NoRounded>) {
+      std::array<double, D> d, t;
+      bool exact = true;
+      for (std::size_t i = 0; i < D; ++i) {
+        detail::two_diff(c[pairs[i][0]], c[pairs[i][1]], d[i], t[i]);
+        exact &= t[i] == 0;
+      }
+      int sign = 0;
+      if (rounded(d, t, exact, sign)) {
+        layer = Layer::Adaptive;
+        return static_cast<Sign>(sign);
+      }
+    }
     try {
       std::array<Expansion, D> d;
       for (std::size_t i = 0; i < D; ++i) d[i] = Expansion::diff(c[pairs[i][0]], c[pairs[i][1]]);
@@ -182,17 +201,25 @@ bool corrected_decides(const double* det, int n, double first, double bound, int
   return true;
 }
 
+// a*b exactly, as a zero-free expansion of at most 2 components (expansion_sum wants them so).
+int product_expansion(double a, double b, double* h) {
+  double hi, lo;
+  two_product(a, b, hi, lo);
+  if (hi == 0) return 0;
+  if (lo == 0) {
+    h[0] = hi;
+    return 1;
+  }
+  h[0] = lo;
+  h[1] = hi;
+  return 2;
+}
+
 // a*b - c*d exactly, as an expansion of at most 4 components.
 int two_two_diff(double a, double b, double c, double d, double* h) {
   double p[2], m[2];
-  two_product(a, b, p[1], p[0]);
-  two_product(c, d, m[1], m[0]);
-  m[0] = -m[0];
-  m[1] = -m[1];
-  // Drop a zero low part: expansion_sum wants zero-free inputs.
-  const int pn = p[0] == 0 ? 1 : 2, mn = m[0] == 0 ? 1 : 2;
-  return detail::expansion_sum(p + 2 - pn, p[1] == 0 ? 0 : pn, m + 2 - mn, m[1] == 0 ? 0 : mn,
-                               h);
+  const int np = product_expansion(a, b, p), nm = product_expansion(-c, d, m);
+  return detail::expansion_sum(p, np, m, nm, h);
 }
 
 // h = sum of s_i * e_i for three expansions e_i of length <= 4 (h holds 24).
@@ -210,14 +237,10 @@ int three_scaled(const double* e0, int n0, double s0, const double* e1, int n1, 
 // factors are compressed first (24 components rarely hold more than 4 nonadjacent ones).
 int lifted(double* m, int n, double x, double y, double z, double sign, double* h) {
   double sx[2], sy[2], sz[2], sxy[4], lift[6];
-  two_product(sign * x, x, sx[1], sx[0]);
-  two_product(sign * y, y, sy[1], sy[0]);
-  two_product(sign * z, z, sz[1], sz[0]);
-  auto trim = [](double* e) { return e[1] == 0 ? 0 : (e[0] == 0 ? 1 : 2); };
-  auto start = [](double* e) { return e[0] == 0 ? e + 1 : e; };
-  const int nxy = detail::expansion_sum(start(sx), trim(sx), start(sy), trim(sy), sxy);
-  const int nl = detail::expansion_compress(
-      lift, detail::expansion_sum(sxy, nxy, start(sz), trim(sz), lift));
+  const int nx = product_expansion(sign * x, x, sx), ny = product_expansion(sign * y, y, sy),
+            nz = product_expansion(sign * z, z, sz);
+  const int nxy = detail::expansion_sum(sx, nx, sy, ny, sxy);
+  const int nl = detail::expansion_compress(lift, detail::expansion_sum(sxy, nxy, sz, nz, lift));
   n = detail::expansion_compress(m, n);
   if (nl == 0 || n == 0) return 0;
   double part[48], acc[2][288];
@@ -239,13 +262,8 @@ int lifted(double* m, int n, double x, double y, double z, double sign, double* 
 // (the permanent). The exact value of det_rounded decides when it exceeds that bound, or always
 // when no difference was rounded. Returns false when undecided; the caller then evaluates the
 // exact differences. Requires the inputs in the expansion range of degree 5 (no underflow).
-bool insphere_det_rounded(const std::array<double, 15>& c, int& sign) {
-  double d[12], t[12];
-  bool exact = true;
-  for (int i = 0; i < 12; ++i) {
-    detail::two_diff(c[i], c[12 + i % 3], d[i], t[i]);
-    exact &= t[i] == 0;
-  }
+bool insphere_det_rounded(const std::array<double, 12>& d, const std::array<double, 12>& t,
+                          bool exact, int& sign) {
   const double aex = d[0], aey = d[1], aez = d[2], bex = d[3], bey = d[4], bez = d[5];
   const double cex = d[6], cey = d[7], cez = d[8], dex = d[9], dey = d[10], dez = d[11];
   double ab[4], bc[4], cd[4], da[4], ac[4], bd[4];
@@ -313,13 +331,8 @@ bool insphere_det_rounded(const std::array<double, 15>& c, int& sign) {
 // [(1+u)^-3, (1-u)^-3], so |det - det~| <= 3.0001 u P (bound 4 u P with the permanent's
 // rounding); else with the first-order tail terms, 7 operations deep: |det - (det~ + L_fp)| <=
 // (7.001 * 3 + 3.001) u^2 P, bound 32 u^2 P. False when undecided.
-bool orient3d_det_rounded(const std::array<double, 12>& c, int& sign) {
-  double d[9], t[9];
-  bool exact = true;
-  for (int i = 0; i < 9; ++i) {
-    detail::two_diff(c[3 + i], c[i % 3], d[i], t[i]);
-    exact &= t[i] == 0;
-  }
+bool orient3d_det_rounded(const std::array<double, 9>& d, const std::array<double, 9>& t,
+                          bool exact, int& sign) {
   const double bax = d[0], bay = d[1], baz = d[2], cax = d[3], cay = d[4], caz = d[5];
   const double dax = d[6], day = d[7], daz = d[8];
   double m1[4], m2[4], m3[4], det[24];
@@ -351,33 +364,17 @@ bool orient3d_det_rounded(const std::array<double, 12>& c, int& sign) {
 Sign orient3d_exact_layer(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
                           Layer& layer) {
   const std::array<double, 12> v{a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z};
-  require_finite(v);
-  if (in_expansion_range(v, 3)) {
-    int det = 0;
-    if (orient3d_det_rounded(v, det)) {
-      layer = Layer::Adaptive;
-      return static_cast<Sign>(det);
-    }
-  }
   return exact_sign(v, kOrient3dPairs, 3, [](const auto& x) {
     return orient3d_formula(x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8]);
-  }, layer);
+  }, layer, orient3d_det_rounded);
 }
 
 Sign insphere_exact_layer(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
                           const Point3& e, Layer& layer) {
   const std::array<double, 15> v{a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z,
                                  d.x, d.y, d.z, e.x, e.y, e.z};
-  require_finite(v);
-  if (in_expansion_range(v, 5)) {
-    int det = 0;
-    if (insphere_det_rounded(v, det)) {
-      layer = Layer::Adaptive;
-      return static_cast<Sign>(-det);
-    }
-  }
   return -exact_sign(v, kInspherePairs, 5, [](const auto& x) { return insphere_formula(x); },
-                     layer);
+                     layer, insphere_det_rounded);
 }
 
 }  // namespace
