@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "tetfront/kernel/predicates.hpp"
@@ -80,16 +81,11 @@ inline TriangleSoup schoenhardt() {
   return {};
 }
 
-/// A prism over an n-gon inscribed in the ellipse x^2 + (y / ry)^2 = 1, of height h, its
-/// vertices at the irregular angles 2 pi (k + 0.45 sin(2.3 k + seed)) / n; each side a quad cut in
-/// two, each cap a fan from its first vertex (needle triangles meeting at a small angle: the
-/// conforming Delaunay recovery puts many points on those edges). Outward, closed. Labels 1.
-inline TriangleSoup fan_prism(int n, double h, int seed, double ry) {
+/// A prism of height h over points at these angles (sorted) on the ellipse x^2 + (y / ry)^2 = 1:
+/// each side a quad cut in two, each cap a fan from its first vertex. Outward, closed. Labels 1.
+inline TriangleSoup prism_over_angles(const std::vector<double>& angle, double h, double ry) {
   TriangleSoup s;
-  std::vector<double> angle;
-  for (int k = 0; k < n; ++k)
-    angle.push_back(2 * 3.141592653589793 * (k + 0.45 * std::sin(2.3 * k + seed)) / n);
-  std::sort(angle.begin(), angle.end());
+  const int n = static_cast<int>(angle.size());
   for (double z : {0.0, h})
     for (double a : angle) s.points.push_back({std::cos(a), ry * std::sin(a), z});
   auto tri = [&](int a, int b, int c) { s.triangles.push_back({{VertexId(a), VertexId(b), VertexId(c)}, 1}); };
@@ -103,6 +99,29 @@ inline TriangleSoup fan_prism(int n, double h, int seed, double ry) {
     tri(n, n + k, n + k + 1);
   }
   return s;
+}
+
+/// A prism over an n-gon inscribed in the ellipse x^2 + (y / ry)^2 = 1, of height h, its
+/// vertices at the irregular angles 2 pi (k + 0.45 sin(2.3 k + seed)) / n (needle triangles in
+/// the caps' fans, meeting at a small angle: the conforming Delaunay recovery puts many points on
+/// those edges).
+inline TriangleSoup fan_prism(int n, double h, int seed, double ry) {
+  std::vector<double> angle;
+  for (int k = 0; k < n; ++k)
+    angle.push_back(2 * 3.141592653589793 * (k + 0.45 * std::sin(2.3 * k + seed)) / n);
+  std::sort(angle.begin(), angle.end());
+  return prism_over_angles(angle, h, ry);
+}
+
+/// The same prism over n points at uniformly random angles on the unit circle (std::mt19937
+/// with this seed, the same on every platform): some neighbours nearly coincide, so the caps'
+/// fans have needles.
+inline TriangleSoup random_fan_prism(int n, double h, unsigned seed) {
+  std::mt19937 g(seed);
+  std::vector<double> angle;
+  for (int k = 0; k < n; ++k) angle.push_back(2 * 3.141592653589793 * (g() / 4294967296.0));
+  std::sort(angle.begin(), angle.end());
+  return prism_over_angles(angle, h, 1.0);
 }
 
 }  // namespace tetfront::test

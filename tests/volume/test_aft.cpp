@@ -9,6 +9,8 @@
 
 #include "tetfront/kernel/predicates.hpp"
 #include "tetfront/mesh/certificate.hpp"
+#include "tetfront/mesh/surface_check.hpp"
+#include "tetfront/kernel/measures.hpp"
 #include "tetfront/surface/builtin.hpp"
 #include "tetfront/volume/aft.hpp"
 #include "support/meshes.hpp"
@@ -179,6 +181,76 @@ TEST(Aft, CavityBetweenNestedSurfaces) {
   EXPECT_TRUE(x.c.valid) << (x.c.problems.empty() ? "" : x.c.problems.front());
   EXPECT_NEAR(x.c.enclosed_volume, 1 - 0.064, 1e-12);
   EXPECT_EQ(x.r.leftover.triangles.size(), 0u);
+}
+
+/// 4 sqrt(3) area / sum of squared edges: 1 for the equilateral triangle.
+double triangle_quality(const Point3& a, const Point3& b, const Point3& c) {
+  const Point3 u{b.x - a.x, b.y - a.y, b.z - a.z}, v{c.x - a.x, c.y - a.y, c.z - a.z};
+  const Point3 n{u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
+  const double area = 0.5 * std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+  auto d2 = [](const Point3& p, const Point3& q) {
+    return (p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y) + (p.z - q.z) * (p.z - q.z);
+  };
+  return 4 * std::sqrt(3.0) * area / (d2(a, b) + d2(b, c) + d2(c, a));
+}
+
+TEST(Aft, ANeedleFaceGetsItsBestTetNotTheFallback) {
+  // One tet whose bottom face is a cap (its third vertex 0.004 off the long edge): its quality
+  // is below min_quality, and no other tet fills the volume. With absolute thresholds the
+  // method leaves the whole front; the face's own shape scales its thresholds (shape_scale).
+  TriangleSoup s;
+  s.points = {{0, 0, 0}, {1, 0, 0}, {0.5, 0.004, 0}, {0.5, 0.3, 0.8}};
+  s.triangles = {{{VertexId(0), VertexId(2), VertexId(1)}, 1}, {{VertexId(0), VertexId(1), VertexId(3)}, 1},
+                 {{VertexId(1), VertexId(2), VertexId(3)}, 1}, {{VertexId(2), VertexId(0), VertexId(3)}, 1}};
+  ASSERT_TRUE(check_surface(s).valid());
+  const double q_tet = quality(s.points[0], s.points[1], s.points[2], s.points[3]);
+  ASSERT_GT(q_tet, 0);
+  ASSERT_LT(q_tet, AftOptions{}.min_quality);
+  AftOptions absolute;
+  absolute.shape_scale = 0;
+  const Outcome a = mesh(s, absolute);
+  EXPECT_TRUE(a.c.valid) << (a.c.problems.empty() ? "" : a.c.problems.front());
+  EXPECT_EQ(a.r.mesh.tets.size(), 0u);
+  EXPECT_EQ(a.r.leftover.triangles.size(), 4u);
+  const Outcome x = mesh(s, AftOptions{});
+  EXPECT_TRUE(x.c.valid) << (x.c.problems.empty() ? "" : x.c.problems.front());
+  EXPECT_EQ(x.r.leftover.triangles.size(), 0u);
+  ASSERT_EQ(x.r.mesh.tets.size(), 1u);
+  EXPECT_EQ(x.q.q_min, q_tet);
+}
+
+TEST(Aft, NeedlesOnABoxFaceAreMeshedByTheAdvancingFront) {
+  // A box whose bottom face has a vertex moved next to another (an input edge of 1e-3 of the
+  // face size): the triangles on that edge are needles, no tet on them reaches min_quality.
+  TriangleSoup s = make_box(4);
+  std::size_t moved = s.points.size(), anchor = s.points.size();
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    const Point3& p = s.points[i];
+    if (p.z == 0 && p.x == 0.5 && p.y == 0.5) moved = i;
+    if (p.z == 0 && p.x == 0.5 && p.y == 0.25) anchor = i;
+  }
+  ASSERT_LT(moved, s.points.size());
+  ASSERT_LT(anchor, s.points.size());
+  s.points[moved] = {0.5, 0.25 + 1e-3, 0};
+  double worst = 1;
+  for (const Triangle& t : s.triangles)
+    worst = std::min(worst, triangle_quality(s.points[t.v[0].index()], s.points[t.v[1].index()],
+                                             s.points[t.v[2].index()]));
+  ASSERT_LT(worst, 0.01);  // needles there
+  ASSERT_TRUE(check_surface(s).valid()) << "the moved vertex folded a triangle";
+  AftOptions absolute;
+  absolute.shape_scale = 0;
+  const Outcome a = mesh(s, absolute);
+  report("box(4) with needles, absolute thresholds", s, a);
+  EXPECT_TRUE(a.c.valid) << (a.c.problems.empty() ? "" : a.c.problems.front());
+  EXPECT_GT(a.r.leftover.triangles.size(), 0u);
+  const Outcome x = mesh(s, AftOptions{});
+  report("box(4) with needles", s, x);
+  EXPECT_TRUE(x.c.valid) << (x.c.problems.empty() ? "" : x.c.problems.front());
+  EXPECT_EQ(x.r.leftover.triangles.size(), 0u);
+  // No tet worse than the needles' scaled floor: min_quality * shape_scale * q_tri / q_first.
+  const AftOptions d;
+  EXPECT_GE(x.q.q_min, d.min_quality * d.shape_scale * worst / d.first_round_quality);
 }
 
 TEST(Aft, RejectsBadOptions) {

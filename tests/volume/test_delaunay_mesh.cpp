@@ -174,6 +174,27 @@ TEST(AftDelaunay, FanPrisms) {
         }
 }
 
+// Prisms over random points on a circle: needle fans in the caps, with edges down to 1e-3 of the
+// radius. No tet on a needle reaches min_quality, so with absolute thresholds the AFT leaves the
+// caps to the Delaunay method, which cannot take its Steiner points off those edges (these
+// prisms were refused). With each face's thresholds scaled by its own shape (shape_scale) the
+// AFT closes them alone, and the worst tet is about the needles' own quality.
+TEST(AftDelaunay, RandomFanPrismsAreClosedByTheAdvancingFront) {
+  for (const auto& [n, seed] : {std::pair{40, 2u}, std::pair{64, 2u}}) {
+    const TriangleSoup s = test::random_fan_prism(n, 0.5, seed);
+    const std::string what = "random prism n " + std::to_string(n) + " seed " + std::to_string(seed);
+    if (n == 40) {  // (3 s)
+      AftOptions absolute;
+      absolute.shape_scale = 0;
+      EXPECT_GT(mesh_aft(s, absolute).leftover.triangles.size(), 0u) << what;
+    }
+    const VolumeResult r = mesh_aft_delaunay(s, AftOptions{});
+    expect_certified(s, r, what.c_str());
+    EXPECT_EQ(r.stats.at("delaunay_tets"), 0) << what;
+    EXPECT_GT(quality_report(r.mesh).q_min, 1e-5) << what;
+  }
+}
+
 TEST(AftDelaunay, NothingLeftNothingAdded) {
   const TriangleSoup s = make_icosphere(3);
   const VolumeResult aft = mesh_aft(s, AftOptions{});

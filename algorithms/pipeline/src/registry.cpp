@@ -75,6 +75,7 @@ AftOptions aft_options(const Params& p) {
   else throw ConfigError(p.where("order") + ": 'order' must be \"distance\" or \"quality\"");
   o.min_quality = non_negative(p, "min_quality", o.min_quality);
   o.first_round_quality = non_negative(p, "first_round_quality", o.first_round_quality);
+  o.shape_scale = non_negative(p, "shape_scale", o.shape_scale);
   o.relax = non_negative(p, "relax", o.relax);
   if (!(o.relax > 0 && o.relax < 1))
     throw ConfigError(p.where("relax") + ": 'relax' must be in (0, 1)");

@@ -77,6 +77,7 @@ class Aft {
     for (const Triangle& t : input.triangles) {
       add_face({t.v[0].value, t.v[1].value, t.v[2].value}, t.label, true);
       input_label_[face_key({t.v[0].value, t.v[1].value, t.v[2].value})] = t.label;
+      for (int i = 0; i < 3; ++i) input_edges_.insert(edge_key(t.v[i].value, t.v[(i + 1) % 3].value));
       input_boundary_.push_back({{t.v[0].value, t.v[1].value, t.v[2].value}, t.label});
     }
     input_points_ = points_.size();
@@ -162,19 +163,23 @@ class Aft {
 
   bool close_by_star(const std::vector<std::uint32_t>& comp) {
     std::vector<std::array<std::uint32_t, 3>> faces;
+    std::vector<double> scales;
     std::vector<std::uint32_t> verts;
     for (std::uint32_t g : comp) {
       faces.push_back(front_.face(g).v);
+      scales.push_back(front_.face(g).scale);
       for (std::uint32_t v : faces.back()) verts.push_back(v);
     }
     std::sort(verts.begin(), verts.end());
     verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
-    // The worst quality of the cones from x over the faces not on `apex`.
+    // The worst quality of the cones from x over the faces not on `apex`, each relative to
+    // its face's threshold scale.
     auto worst = [&](const Point3& x, std::uint32_t apex) {
       double w = INFINITY;
-      for (const auto& f : faces) {
+      for (std::size_t i = 0; i < faces.size(); ++i) {
+        const auto& f = faces[i];
         if (f[0] == apex || f[1] == apex || f[2] == apex) continue;
-        w = std::min(w, quality(points_[f[0]], points_[f[2]], points_[f[1]], x));
+        w = std::min(w, quality(points_[f[0]], points_[f[2]], points_[f[1]], x) / scales[i]);
       }
       return w;
     };
@@ -366,7 +371,33 @@ class Aft {
   /// Adds a face to the front with its size h cached.
   void add_face(const std::array<std::uint32_t, 3>& v, int label, bool original) {
     const std::uint32_t g = front_.add(v, label, original);
-    front_.face(g).h = size_at(front_.face(g));
+    aft::FaceRec& f = front_.face(g);
+    f.h = size_at(f);
+    f.scale = shape_scale(f);
+  }
+
+  static std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
+    if (a > b) std::swap(a, b);
+    return (std::uint64_t{a} << 32) | b;
+  }
+
+  /// The face's threshold scale (AftOptions::shape_scale): below 1 only on input faces and on
+  /// faces whose shortest edge is an input edge, whose shape caps the quality of their tets.
+  double shape_scale(const aft::FaceRec& f) const {
+    if (!(o_.shape_scale > 0) || !(o_.first_round_quality > 0)) return 1;
+    double l2[3], sum = 0;
+    int shortest = 0;
+    for (int i = 0; i < 3; ++i) {
+      l2[i] = dist2(points_[f.v[i]], points_[f.v[(i + 1) % 3]]);
+      sum += l2[i];
+      if (l2[i] < l2[shortest]) shortest = i;
+    }
+    if (!(sum > 0)) return 1;
+    const double q_tri = 4 * std::sqrt(3.0) * f.area / sum;
+    const double s = o_.shape_scale * q_tri / o_.first_round_quality;
+    if (!(s < 1)) return 1;
+    if (!f.original && !input_edges_.count(edge_key(f.v[shortest], f.v[(shortest + 1) % 3]))) return 1;
+    return std::max(s, 0.0);
   }
 
   double size_at(const aft::FaceRec& f) const {
@@ -557,7 +588,7 @@ class Aft {
       ++stats_.rejected_orientation;
       return false;
     }
-    if (quality(pa, pc, pb, pd) < threshold_) {
+    if (quality(pa, pc, pb, pd) < threshold_ * front_.face(fid).scale) {
       ++stats_.rejected_quality;
       return false;
     }
@@ -747,6 +778,7 @@ class Aft {
   double floor_ = 0;      ///< the lowest quality the rounds relax to, and stars accept, now
   bool closing_ = false;            ///< the closing stage: more new-point candidates
   std::unordered_map<FaceKey, int, FaceKeyHash> input_label_;  ///< input faces by vertex set
+  std::unordered_set<std::uint64_t> input_edges_;  ///< the input's edges (edge_key)
   std::vector<std::pair<std::array<std::uint32_t, 3>, int>> input_boundary_;  ///< in input order
   std::size_t budget_ = 0;       ///< tets at most (0: no budget)
   std::size_t test_budget_ = 0;  ///< conflict tests at most (with budget_)

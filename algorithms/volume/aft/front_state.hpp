@@ -25,6 +25,9 @@ struct FaceRec {
   Point3 centre{};
   double radius = 0;
   double h = 0;  ///< the size field at the face (set by the method)
+  /// The face's quality thresholds are the round's times this (set by the method): below 1 on
+  /// faces whose own shape caps the quality of every tet on them (needles of the input).
+  double scale = 1;
   std::uint32_t generation = 0;  ///< bumped when the slot is reused (stale heap entries)
 };
 

@@ -21,7 +21,8 @@
 // quality) is closed by that star, every tet checked exactly; (2) repair cycles take the tets
 // next to what is left out of the mesh again (across the leftover faces first, then whole vertex
 // balls, wider after each cycle that did not shrink the leftover) and mesh the larger cavity
-// afresh. No tet below min_quality is ever made.
+// afresh. No tet below min_quality is ever made, except on faces of the input whose own shape
+// caps the quality of every tet on them (shape_scale).
 #pragma once
 
 #include "tetfront/kernel/intersection.hpp"
@@ -61,6 +62,15 @@ struct AftOptions {
   /// less, down to min_quality (good tets first leave a better front for the hard places).
   double first_round_quality = 0.1;
   double relax = 0.3;
+  /// Faces whose shape caps the quality of any tet on them: the best tet on a needle or a cap
+  /// of quality q_tri (4 sqrt(3) area / sum of squared edges) has q_T about 0.9 q_tri. An input
+  /// face, or a face whose shortest edge is an input edge, with shape_scale * q_tri below
+  /// first_round_quality has every quality threshold (rounds, min_quality, stars) scaled by
+  /// shape_scale * q_tri / first_round_quality, so that its floor is min_quality / first_round
+  /// = 1/10 of q_tri with the defaults: its good tets are made where an absolute threshold
+  /// would leave it to the fallback (0: absolute thresholds only). Measured on the corpus, 0.7
+  /// gives a better q_min on some models but keeps fewer meshed than 1.
+  double shape_scale = 1.0;
   double vicinity = 1.0;                ///< finiteness rule, as a fraction of h
   /// Quality order: a new point's tet counts this fraction of its quality (existing points are
   /// preferred: fewer points, a front that closes).
