@@ -34,6 +34,10 @@ int mesh(const Args& args) {
       "leftover", po::value(&leftover),
       "aft: write the front it could not mesh (OFF; empty when closed) and accept a partial mesh")(
       "stats", po::value(&stats), "write the mesher's statistics as JSON")(
+      "split-surface",
+      "aft+delaunay: where no attempt keeps the surface, write the valid mesh whose boundary\n"
+      "refines it at the Steiner points left on it (certified as a refinement) instead of\n"
+      "failing")(
       "quiet,q", "print nothing but errors");
   po::options_description hidden;
   hidden.add_options()("input", po::value<std::string>()->required(), "surface file");
@@ -46,6 +50,7 @@ int mesh(const Args& args) {
   format_of(out);  // an unknown output format fails before any work
   std::vector<std::pair<std::string, ParamValue>> overrides;
   if (vm.count("coarsening")) overrides.emplace_back("coarsening", ParamValue{coarsening});
+  if (vm.count("split-surface")) overrides.emplace_back("split_surface", ParamValue{true});
   const VolumeStage stage = load_mesher(config, mesher, overrides);
   const TriangleSoup surface = read_surface(in);
   const SurfaceReport r = check_surface(surface);
@@ -59,9 +64,9 @@ int mesh(const Args& args) {
   const auto t0 = std::chrono::steady_clock::now();
   const VolumeResult result = stage(surface);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const Certificate c = result.surface_kept
-                            ? certify_partial(result.mesh, result.leftover, surface)
-                            : certify(result.mesh, boundary_of(result.mesh));
+  const Certificate c = result.surface_kept    ? certify_partial(result.mesh, result.leftover, surface)
+                        : result.surface_split ? certify_refinement(result.mesh, surface)
+                                               : certify(result.mesh, boundary_of(result.mesh));
   const bool partial_ok = !leftover.empty();
   if (!c.valid || (!result.leftover.triangles.empty() && !partial_ok)) {
     std::fprintf(stderr, "tetfront mesh: the %s result is not a valid mesh of %s; nothing written\n",
@@ -82,9 +87,15 @@ int mesh(const Args& args) {
         if (k != "seconds") os << ",\n  \"" << k << "\": " << v;  // once: the wall time above
       os << "\n}\n";
     });
+  if (result.surface_split)  // said even with --quiet: the boundary is not the input's
+    std::fprintf(stderr,
+                 "tetfront mesh: %s: the surface is split: %zu of its triangles are refined at "
+                 "Steiner points left on them\n",
+                 out.c_str(), c.split_triangles);
   if (!quiet) {
     std::printf("%s: %zu tets in %.3g s%s, %zu front faces left\n", out.c_str(),
-                result.mesh.tets.size(), secs, result.surface_kept ? "" : " (surface not kept)",
+                result.mesh.tets.size(), secs,
+                result.surface_kept ? "" : result.surface_split ? " (surface split)" : " (surface not kept)",
                 result.leftover.triangles.size());
     print_quality(quality_report(result.mesh));
   }

@@ -42,6 +42,14 @@ for j in stats_default.json stats_dt.json; do
     echo "FAIL: $j: \"seconds\" is not there exactly once"; failures=$((failures + 1)); fi
 done
 expect 0 "check the Delaunay mesh against its surface" -- "$tetfront" check "$work/cube_dt.mesh" --surface "$data/good/cube.off"
+# A surface no attempt keeps (needle fans): refused with no file, or with --split-surface a mesh
+# whose boundary refines it, said on stderr even with -q.
+expect 1 "the default refuses a surface it cannot keep" -- "$tetfront" mesh "$data/good/needle_prism.off" -o "$work/needle.mesh"
+has err.txt "split-surface"
+no_file "$work/needle.mesh" "a refused surface"
+expect 0 "--split-surface meshes it" -- "$tetfront" mesh "$data/good/needle_prism.off" -o "$work/needle.mesh" --split-surface -q
+has err.txt "the surface is split"
+expect 1 "the split mesh is not the surface itself" -- "$tetfront" check "$work/needle.mesh" --surface "$data/good/needle_prism.off"
 expect 1 "delaunay takes no coarsening" -- "$tetfront" mesh "$data/good/cube.off" -o "$work/cube_dk.mesh" --mesher delaunay -k 1.2
 no_file "$work/cube_dk.mesh" "delaunay with a coarsening factor"
 

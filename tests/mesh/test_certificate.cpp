@@ -114,6 +114,91 @@ TEST(Certificate, ListedBoundaryLabels) {
   EXPECT_EQ(c.label_mismatches, 1u);
 }
 
+/// The star of the boundary triangles from an inside point: a valid mesh of a convex surface.
+TetMesh cone(const TriangleSoup& boundary, const Point3& apex) {
+  TetMesh m;
+  m.points = boundary.points;
+  m.points.push_back(apex);
+  const VertexId p(static_cast<std::uint32_t>(m.points.size() - 1));
+  for (const Triangle& t : boundary.triangles) {
+    m.tets.push_back({t.v[0], t.v[2], t.v[1], p});
+    m.region.push_back(0);
+  }
+  return m;
+}
+
+/// The box's triangles on z = 0.
+std::vector<std::size_t> bottom(const TriangleSoup& box) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < box.triangles.size(); ++i) {
+    bool on = true;
+    for (VertexId v : box.triangles[i].v) on = on && box.point(v).z == 0;
+    if (on) out.push_back(i);
+  }
+  return out;
+}
+
+TEST(RefinementCertificate, AcceptsASurfaceSplitAtAPointOnIt) {
+  const TriangleSoup box = make_box(1);
+  const std::size_t f = bottom(box).at(0);
+  const Triangle t = box.triangles[f];
+  // The centroid of a triangle on z = 0 lies exactly on it; the triangle becomes three.
+  auto refined = [&](double dz) {
+    TriangleSoup r = box;
+    const Point3 &a = box.point(t.v[0]), &b = box.point(t.v[1]), &c = box.point(t.v[2]);
+    r.points.push_back({(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3, dz});
+    const VertexId s(static_cast<std::uint32_t>(r.points.size() - 1));
+    r.triangles[f] = {{t.v[0], t.v[1], s}, t.label};
+    r.triangles.push_back({{t.v[1], t.v[2], s}, t.label});
+    r.triangles.push_back({{t.v[2], t.v[0], s}, t.label});
+    return r;
+  };
+  const TetMesh m = cone(refined(0), {0.5, 0.5, 0.5});
+  const Certificate c = certify_refinement(m, box);
+  EXPECT_TRUE(c.valid) << (c.problems.empty() ? "" : c.problems.front());
+  EXPECT_EQ(c.split_triangles, 1u);
+  EXPECT_EQ(c.off_surface, 0u);
+  EXPECT_EQ(c.uncovered, 0u);
+  EXPECT_FALSE(certify(m, box).valid);  // not the surface itself
+  // The point 1e-6 below the face: a valid mesh, but its boundary is off the surface.
+  const Certificate off = certify_refinement(cone(refined(-1e-6), {0.5, 0.5, 0.5}), box);
+  EXPECT_FALSE(off.valid);
+  EXPECT_EQ(off.off_surface, 3u);
+  EXPECT_EQ(off.uncovered, 1u);
+}
+
+TEST(RefinementCertificate, RejectsFacesAcrossAnInputEdge) {
+  // The bottom square cut along its other diagonal: the same points and the same plane, but
+  // each new triangle lies across the input's diagonal, on neither input triangle.
+  const TriangleSoup box = make_box(1);
+  const std::vector<std::size_t> f = bottom(box);
+  ASSERT_EQ(f.size(), 2u);
+  TriangleSoup r = box;
+  // The square's corners in order around it, from the two triangles.
+  const Triangle a = box.triangles[f[0]], b = box.triangles[f[1]];
+  VertexId apex_b = b.v[0];
+  for (VertexId v : b.v)
+    if (v != a.v[0] && v != a.v[1] && v != a.v[2]) apex_b = v;
+  // a = (p, q, s) and b shares the edge it does not: find the corner of a off that edge.
+  int k = 0;
+  for (int i = 0; i < 3; ++i) {
+    const VertexId x = a.v[(i + 1) % 3], y = a.v[(i + 2) % 3];
+    bool shared = false;
+    for (int j = 0; j < 3; ++j)
+      shared = shared || (b.v[j] == y && b.v[(j + 1) % 3] == x);
+    if (shared) k = i;
+  }
+  const VertexId p = a.v[k], q = a.v[(k + 1) % 3], s = a.v[(k + 2) % 3];  // q s is the diagonal
+  r.triangles[f[0]] = {{p, q, apex_b}, a.label};
+  r.triangles[f[1]] = {{p, apex_b, s}, b.label};
+  const TetMesh m = cone(r, {0.5, 0.5, 0.5});
+  ASSERT_TRUE(certify(m, r).valid);
+  const Certificate c = certify_refinement(m, box);
+  EXPECT_FALSE(c.valid);
+  EXPECT_EQ(c.off_surface, 2u);
+  EXPECT_EQ(c.uncovered, 2u);
+}
+
 TEST(QualityReport, KuhnTetrahedra) {
   const QualityReport r = quality_report(test::kuhn_cube(2));
   // Kuhn tet edges 1, 1, 1, sqrt2, sqrt2, sqrt3 (scaled): q = 6 sqrt2 / (3 + 4 sqrt2 + 3 sqrt3).

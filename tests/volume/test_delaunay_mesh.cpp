@@ -195,6 +195,26 @@ TEST(AftDelaunay, RandomFanPrismsAreClosedByTheAdvancingFront) {
   }
 }
 
+// A prism over 16 random points whose needles keep two Steiner points on its surface in every
+// attempt: refused, or with split_surface a valid mesh whose boundary refines the surface.
+TEST(AftDelaunay, SplitSurfaceWhereNoAttemptKeepsIt) {
+  const TriangleSoup s = test::random_fan_prism(16, 0.5, 9);
+  EXPECT_THROW(mesh_aft_delaunay(s, AftOptions{}), std::runtime_error);
+  DelaunayMeshOptions split;
+  split.split_surface = true;
+  const VolumeResult r = mesh_aft_delaunay(s, AftOptions{}, split);
+  EXPECT_FALSE(r.surface_kept);
+  EXPECT_TRUE(r.surface_split);
+  EXPECT_GT(r.stats.at("delaunay_steiner_left_on_surface"), 0);
+  const Certificate c = certify_refinement(r.mesh, s);
+  EXPECT_TRUE(c.valid) << (c.problems.empty() ? "" : c.problems.front());
+  EXPECT_GT(c.split_triangles, 0u);
+  EXPECT_FALSE(certify(r.mesh, s).valid);
+  // The boundary listed with the mesh is its boundary, with the surface's labels.
+  EXPECT_EQ(r.mesh.boundary.size(), boundary_of(r.mesh).triangles.size());
+  for (const Triangle& t : r.mesh.boundary) EXPECT_EQ(t.label, 1);
+}
+
 TEST(AftDelaunay, NothingLeftNothingAdded) {
   const TriangleSoup s = make_icosphere(3);
   const VolumeResult aft = mesh_aft(s, AftOptions{});

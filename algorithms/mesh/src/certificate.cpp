@@ -275,6 +275,141 @@ Certificate certify_partial(const TetMesh& m, const Front& front, const Triangle
   return c;
 }
 
+namespace {
+
+Point3 minus(const Point3& a, const Point3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+double dot3(const Point3& a, const Point3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+Point3 cross3(const Point3& a, const Point3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+double area(const Point3& a, const Point3& b, const Point3& c) {
+  return 0.5 * std::sqrt(dot3(cross3(minus(b, a), minus(c, a)), cross3(minus(b, a), minus(c, a))));
+}
+
+/// Squared distance from p to the closed triangle abc (the closest point by Voronoi regions).
+double dist2_to_triangle(const Point3& p, const Point3& a, const Point3& b, const Point3& c) {
+  const Point3 ab = minus(b, a), ac = minus(c, a), ap = minus(p, a);
+  auto at = [&](double u, double v) {  // p - (a + u ab + v ac)
+    const Point3 q{a.x + u * ab.x + v * ac.x, a.y + u * ab.y + v * ac.y, a.z + u * ab.z + v * ac.z};
+    return dot3(minus(p, q), minus(p, q));
+  };
+  const double d1 = dot3(ab, ap), d2 = dot3(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return at(0, 0);
+  const Point3 bp = minus(p, b);
+  const double d3 = dot3(ab, bp), d4 = dot3(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return at(1, 0);
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return at(d1 / (d1 - d3), 0);
+  const Point3 cp = minus(p, c);
+  const double d5 = dot3(ab, cp), d6 = dot3(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return at(0, 1);
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return at(0, d2 / (d2 - d6));
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return at(1 - w, w);
+  }
+  const double denom = 1 / (va + vb + vc);
+  return at(vb * denom, vc * denom);
+}
+
+}  // namespace
+
+Certificate certify_refinement(const TetMesh& m, const TriangleSoup& surface) {
+  const TriangleSoup boundary = boundary_of(m);
+  Certificate c = certify(m, boundary);
+  Reporter report{c, {}};
+  VertexIndex index;
+  for (const Point3& p : m.points) index.id(p);
+  for (std::size_t v = 0; v < surface.points.size(); ++v)
+    if (!index.contains(surface.points[v])) {
+      ++c.unmatched_vertices;
+      report("vertex", "surface vertex " + std::to_string(v) + " is not a mesh vertex");
+    }
+  if (surface.triangles.empty()) return c;
+  // A grid of about one cell per surface triangle; each triangle in the cells its box meets.
+  Point3 lo = surface.point(surface.triangles[0].v[0]), hi = lo;
+  for (const Triangle& t : surface.triangles)
+    for (VertexId v : t.v) {
+      const Point3& p = surface.point(v);
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+  const double diag = std::sqrt(dot3(minus(hi, lo), minus(hi, lo)));
+  const double tol = 1e-10 * diag;
+  const int n = std::clamp(static_cast<int>(std::cbrt(double(surface.triangles.size()))), 1, 256);
+  const Point3 span = minus(hi, lo);
+  auto cell = [&](double x, double l, double s) {
+    return s > 0 ? std::clamp(static_cast<int>((x - l) / s * n), 0, n - 1) : 0;
+  };
+  std::vector<std::vector<std::uint32_t>> grid(std::size_t(n) * n * n);
+  for (std::uint32_t i = 0; i < surface.triangles.size(); ++i) {
+    const Triangle& t = surface.triangles[i];
+    Point3 a = surface.point(t.v[0]), b = a;
+    for (VertexId v : t.v) {
+      const Point3& p = surface.point(v);
+      a = {std::min(a.x, p.x), std::min(a.y, p.y), std::min(a.z, p.z)};
+      b = {std::max(b.x, p.x), std::max(b.y, p.y), std::max(b.z, p.z)};
+    }
+    for (int x = cell(a.x - tol, lo.x, span.x); x <= cell(b.x + tol, lo.x, span.x); ++x)
+      for (int y = cell(a.y - tol, lo.y, span.y); y <= cell(b.y + tol, lo.y, span.y); ++y)
+        for (int z = cell(a.z - tol, lo.z, span.z); z <= cell(b.z + tol, lo.z, span.z); ++z)
+          grid[(std::size_t(x) * n + y) * n + z].push_back(i);
+  }
+  std::vector<Sum> covered(surface.triangles.size());
+  std::vector<std::size_t> pieces(surface.triangles.size(), 0);
+  for (std::size_t f = 0; f < boundary.triangles.size(); ++f) {
+    const Triangle& b = boundary.triangles[f];
+    const Point3 &p = boundary.point(b.v[0]), &q = boundary.point(b.v[1]), &r = boundary.point(b.v[2]);
+    const Point3 g{(p.x + q.x + r.x) / 3, (p.y + q.y + r.y) / 3, (p.z + q.z + r.z) / 3};
+    const Point3 nb = cross3(minus(q, p), minus(r, p));
+    // A face whose width is below the tolerance (three points on an input edge, up to
+    // rounding, at a sliver against it) faces no particular way.
+    const double longest = std::sqrt(std::max({dot3(minus(q, p), minus(q, p)), dot3(minus(r, q), minus(r, q)),
+                                                dot3(minus(p, r), minus(p, r))}));
+    const bool flat = !(std::sqrt(dot3(nb, nb)) > tol * longest);
+    // The surface triangle holding all three vertices, the way the face faces (unless flat),
+    // nearest the face's centroid.
+    std::uint32_t best = 0xffffffffu;
+    double best_d = INFINITY;
+    for (std::uint32_t i : grid[(std::size_t(cell(g.x, lo.x, span.x)) * n + cell(g.y, lo.y, span.y)) * n +
+                                cell(g.z, lo.z, span.z)]) {
+      const Triangle& t = surface.triangles[i];
+      const Point3 &a = surface.point(t.v[0]), &bb = surface.point(t.v[1]), &cc = surface.point(t.v[2]);
+      if (!flat && !(dot3(nb, cross3(minus(bb, a), minus(cc, a))) > 0)) continue;
+      bool on = true;
+      for (const Point3* x : {&p, &q, &r}) on = on && dist2_to_triangle(*x, a, bb, cc) <= tol * tol;
+      if (!on) continue;
+      const double d = dist2_to_triangle(g, a, bb, cc);
+      if (d < best_d) best_d = d, best = i;
+    }
+    if (best == 0xffffffffu) {
+      ++c.off_surface;
+      std::ostringstream os;
+      os << "boundary face (" << b.v[0] << " " << b.v[1] << " " << b.v[2] << ") near (" << g.x << ", "
+         << g.y << ", " << g.z << ") lies on no surface triangle";
+      report("off-surface", os.str());
+      continue;
+    }
+    covered[best].add(area(p, q, r));
+    ++pieces[best];
+  }
+  for (std::size_t i = 0; i < surface.triangles.size(); ++i) {
+    const Triangle& t = surface.triangles[i];
+    const double a = area(surface.point(t.v[0]), surface.point(t.v[1]), surface.point(t.v[2]));
+    c.split_triangles += pieces[i] > 1;
+    if (!(std::fabs(covered[i].value() - a) <= 1e-9 * a)) {
+      ++c.uncovered;
+      std::ostringstream os;
+      os << "surface triangle " << i << " (area " << a << ") is covered by boundary faces of area "
+         << covered[i].value();
+      report("uncovered", os.str());
+    }
+  }
+  return c;
+}
+
 QualityReport quality_report(const TetMesh& m) {
   QualityReport r;
   r.n_vertices = m.points.size();

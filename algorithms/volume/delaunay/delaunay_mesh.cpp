@@ -92,6 +92,7 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
                                      VertexId(to_global[b.v[2].value])},
                                     b.label});
   result.surface_kept = left == 0;
+  result.surface_split = left > 0;
   auto& s = result.stats;
   s["tets"] = double(result.mesh.tets.size());
   s["steiner_on_edges"] = double(rec.steiner_edges());
@@ -182,6 +183,10 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
   VolumeResult best;
   double best_q = -1;
   int first_ok = -1;
+  // split_surface: the attempt with the fewest Steiner points left on the surface, should none
+  // keep it.
+  VolumeResult split;
+  double split_left = INFINITY;
   // Layer counts min_layers..max_layers, then the whole domain (the Delaunay method alone).
   constexpr int kWhole = 1 << 30;
   for (int step = delaunay.min_layers; step <= delaunay.max_layers + 1 && !whole; ++step) {
@@ -212,11 +217,12 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
       why = e.what();
       continue;
     }
-    if (!d.surface_kept) {
+    const double left = d.stats.count("steiner_left_on_surface") ? d.stats.at("steiner_left_on_surface") : 0;
+    if (!d.surface_kept && !(delaunay.split_surface && d.surface_split && left < split_left)) {
       why = "Steiner points left on the cavity's surface";
       continue;
     }
-    const Certificate c = certify(d.mesh, cavity);
+    const Certificate c = d.surface_kept ? certify(d.mesh, cavity) : certify_refinement(d.mesh, cavity);
     if (!c.valid) {
       why = c.problems.empty() ? "invalid cavity mesh" : c.problems.front();
       continue;
@@ -233,9 +239,19 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
       out.mesh.tets.push_back(d.mesh.tets[t]);
       out.mesh.region.push_back(d.mesh.region[t]);
     }
-    out.mesh.boundary = surface.triangles;  // the whole surface, kept
-    out.surface_kept = true;
     out.stats = r.stats;
+    if (d.surface_kept) {
+      out.mesh.boundary = surface.triangles;  // the whole surface, kept
+      out.surface_kept = true;
+    } else {
+      // The boundary faces, labelled from the input's triangles and the cavity mesh's (those on
+      // the cavity's faces between AFT tets are inner faces now).
+      out.surface_kept = false;
+      out.surface_split = true;
+      out.mesh.boundary = surface.triangles;
+      out.mesh.boundary.insert(out.mesh.boundary.end(), d.mesh.boundary.begin(), d.mesh.boundary.end());
+      out.mesh.boundary = boundary_of(out.mesh).triangles;
+    }
     for (const auto& [k, v] : d.stats) out.stats["delaunay_" + k] = v;
     out.stats["delaunay_tets"] = double(d.mesh.tets.size());
     out.stats["delaunay_layers"] = layers;
@@ -243,6 +259,12 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
     out.stats["tets"] = double(out.mesh.tets.size());
     const double q = quality_report(out.mesh).q_min;
     out.stats["q_min"] = q;
+    if (!d.surface_kept) {  // a candidate should no attempt keep the surface
+      split_left = left;
+      split = std::move(out);
+      why = "Steiner points left on the cavity's surface";
+      continue;
+    }
     if (first_ok < 0) first_ok = layers;
     if (q > best_q) best_q = q, best = std::move(out);
     if (best_q >= delaunay.accept_quality) break;
@@ -251,9 +273,14 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
     best.stats["seconds"] = seconds_since(t0);
     return best;
   }
+  if (split_left < INFINITY) {
+    split.stats["seconds"] = seconds_since(t0);
+    return split;
+  }
   throw std::runtime_error("aft+delaunay: the Delaunay fallback could not mesh the " +
                            std::to_string(r.leftover.triangles.size()) +
-                           " leftover faces with their surface kept (" + why + ")");
+                           " leftover faces with their surface kept (" + why + ")" +
+                           (delaunay.split_surface ? "" : "; split_surface = true (--split-surface) keeps the Steiner points on it instead"));
 }
 
 }  // namespace tetfront

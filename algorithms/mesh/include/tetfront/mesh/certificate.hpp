@@ -12,6 +12,12 @@
 // leftover front together bound the surface (as oriented chains, faces shared by a tet and the
 // front cancel), the front is closed and consistently oriented, and the tet volumes plus the
 // volume the front encloses make the surface's volume.
+// certify_refinement(tets, surface) is for a mesh that keeps the surface except for Steiner
+// points left on it (the Delaunay method where no valid interior position exists): certify()
+// against the mesh's own boundary, and that boundary refines the surface: every surface vertex
+// is a mesh vertex, every boundary face lies on one surface triangle (its vertices within 1e-10
+// of the bounding box's diagonal of the triangle, its normal the same way), and on every surface
+// triangle the faces' areas sum to its area (1e-9 relative), so the same volume is enclosed.
 #pragma once
 
 #include <array>
@@ -34,6 +40,9 @@ struct Certificate {
   std::size_t unmatched_vertices = 0;  ///< surface vertices absent from the mesh
   std::size_t open_front_edges = 0;    ///< partial: front edges not closed and oriented
   std::size_t label_mismatches = 0;    ///< listed boundary triangles with a wrong label
+  std::size_t off_surface = 0;         ///< refinement: boundary faces on no surface triangle
+  std::size_t uncovered = 0;           ///< refinement: surface triangles not exactly covered
+  std::size_t split_triangles = 0;     ///< refinement: surface triangles split by Steiner points
   double volume = 0;                   ///< sum of tet volumes
   double front_volume = 0;             ///< partial: volume enclosed by the front
   double enclosed_volume = 0;          ///< volume enclosed by the surface
@@ -43,6 +52,7 @@ struct Certificate {
 
 Certificate certify(const TetMesh& tets, const TriangleSoup& surface);
 Certificate certify_partial(const TetMesh& tets, const Front& front, const TriangleSoup& surface);
+Certificate certify_refinement(const TetMesh& tets, const TriangleSoup& surface);
 
 /// The faces of the tets that belong to one tet only, outward, as a surface on the mesh's points,
 /// labelled as in the mesh's listed boundary triangles (0 where not listed).

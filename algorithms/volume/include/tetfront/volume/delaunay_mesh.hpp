@@ -48,6 +48,10 @@ struct DelaunayMeshOptions {
   /// quality_layers more layers are tried; the best is returned.
   double accept_quality = 1e-3;
   int quality_layers = 2;
+  /// aft+delaunay: when no attempt keeps the surface, return the valid mesh of the attempt with
+  /// the fewest Steiner points left on it (surface_split; its boundary refines the surface,
+  /// certify_refinement) instead of failing.
+  bool split_surface = false;
 };
 
 /// The Delaunay method on the whole input. Throws std::invalid_argument on a surface it cannot
@@ -58,7 +62,8 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
 /// The paper's pipeline: mesh_aft, then mesh_delaunay on the leftover front (all its cavities at
 /// once), the two meshes merged. A cavity mesh is accepted only when it keeps the cavity's
 /// surface and passes the certificate; otherwise the cavity grown by a layer of the AFT's tets is
-/// tried (up to max_layers), then std::runtime_error. Statistics: the AFT's, plus delaunay_*.
+/// tried (up to max_layers), then std::runtime_error (or, with split_surface, the valid mesh
+/// with Steiner points left on the surface). Statistics: the AFT's, plus delaunay_*.
 VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& aft,
                                const DelaunayMeshOptions& delaunay = {});
 
