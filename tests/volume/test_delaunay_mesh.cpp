@@ -215,6 +215,22 @@ TEST(AftDelaunay, SplitSurfaceWhereNoAttemptKeepsIt) {
   for (const Triangle& t : r.mesh.boundary) EXPECT_EQ(t.label, 1);
 }
 
+// An AFT stopped by its work budget leaves a large ragged front: the whole domain is tried first
+// and kept when it keeps the surface. (Here the cavity first, whole_first_over_budget = false,
+// takes 42 s: the attempt on the leftover's cavity fails after 40 s, and one layer more is the
+// whole domain.)
+TEST(AftDelaunay, OverBudgetTriesTheWholeDomainFirst) {
+  const TriangleSoup s = make_box(30);  // 10,800 faces: some 30,000 tets
+  AftOptions o;
+  o.max_tets_per_face = 1e-9;  // the floor of the budget: 10^4 tets
+  o.repairs = 0;
+  const VolumeResult r = mesh_aft_delaunay(s, o);
+  expect_certified(s, r, "over budget");
+  EXPECT_EQ(r.stats.at("over_budget"), 1);
+  EXPECT_EQ(r.stats.at("delaunay_layers"), 1 << 30);  // the whole domain
+  EXPECT_EQ(r.mesh.tets.size(), mesh_delaunay(s).mesh.tets.size());
+}
+
 TEST(AftDelaunay, NothingLeftNothingAdded) {
   const TriangleSoup s = make_icosphere(3);
   const VolumeResult aft = mesh_aft(s, AftOptions{});

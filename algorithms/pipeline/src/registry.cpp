@@ -107,6 +107,7 @@ DelaunayMeshOptions delaunay_options(const Params& p) {
   o.accept_quality = non_negative(p, "accept_quality", o.accept_quality);
   o.refine_quality = non_negative(p, "refine_quality", o.refine_quality);
   o.split_surface = p.get_bool("split_surface", o.split_surface);
+  o.whole_first_over_budget = p.get_bool("whole_first_over_budget", o.whole_first_over_budget);
   return o;
 }
 

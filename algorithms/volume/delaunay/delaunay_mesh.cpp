@@ -188,14 +188,25 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
   VolumeResult split;
   double split_left = INFINITY;
   // Layer counts min_layers..max_layers, then the whole domain (the Delaunay method alone).
+  // An AFT stopped by its work budget was cascading into ever smaller tets: its leftover is
+  // large and ragged (femur: 148,000 faces from 7,798), and the whole domain is tried first.
   constexpr int kWhole = 1 << 30;
-  for (int step = delaunay.min_layers; step <= delaunay.max_layers + 1 && !whole; ++step) {
-    const int layers = step > delaunay.max_layers ? kWhole : step;
+  const bool whole_first = delaunay.whole_first_over_budget && r.stats.count("over_budget") &&
+                           r.stats.at("over_budget") > 0;
+  std::vector<int> attempts;
+  if (whole_first) attempts.push_back(kWhole);
+  for (int l = delaunay.min_layers; l <= delaunay.max_layers; ++l) attempts.push_back(l);
+  if (!whole_first) attempts.push_back(kWhole);
+  bool tried_whole = false;
+  for (const int layers : attempts) {
+    if (tried_whole && !whole_first) break;  // the last try was made
     if (first_ok >= 0 && layers > first_ok + delaunay.quality_layers) break;
     std::vector<bool> keep;
     TriangleSoup cavity;
     grow_cavity(r.mesh, r.leftover, layers, keep, cavity);
-    whole = std::find(keep.begin(), keep.end(), true) == keep.end();  // the last try
+    whole = std::find(keep.begin(), keep.end(), true) == keep.end();
+    if (whole && tried_whole) continue;  // the same attempt again
+    tried_whole = tried_whole || whole;
     // The whole domain is the input itself, as given (the Delaunay method depends on the order
     // of points and faces: so the pipeline fails only where `--mesher delaunay` fails too).
     if (whole) cavity = surface;
@@ -267,7 +278,7 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
     }
     if (first_ok < 0) first_ok = layers;
     if (q > best_q) best_q = q, best = std::move(out);
-    if (best_q >= delaunay.accept_quality) break;
+    if (best_q >= delaunay.accept_quality || (whole_first && whole)) break;
   }
   if (best_q >= -0.5) {
     best.stats["seconds"] = seconds_since(t0);

@@ -52,6 +52,9 @@ struct DelaunayMeshOptions {
   /// the fewest Steiner points left on it (surface_split; its boundary refines the surface,
   /// certify_refinement) instead of failing.
   bool split_surface = false;
+  /// aft+delaunay: when the AFT stopped over its work budget (a cascade of ever smaller tets),
+  /// the whole domain is tried first, and kept if it keeps the surface.
+  bool whole_first_over_budget = true;
 };
 
 /// The Delaunay method on the whole input. Throws std::invalid_argument on a surface it cannot
@@ -62,7 +65,8 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
 /// The paper's pipeline: mesh_aft, then mesh_delaunay on the leftover front (all its cavities at
 /// once), the two meshes merged. A cavity mesh is accepted only when it keeps the cavity's
 /// surface and passes the certificate; otherwise the cavity grown by a layer of the AFT's tets is
-/// tried (up to max_layers), then std::runtime_error (or, with split_surface, the valid mesh
+/// tried (up to max_layers), then the whole domain (first, when the AFT stopped over its work
+/// budget), then std::runtime_error (or, with split_surface, the valid mesh
 /// with Steiner points left on the surface). Statistics: the AFT's, plus delaunay_*.
 VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& aft,
                                const DelaunayMeshOptions& delaunay = {});
