@@ -1,6 +1,7 @@
 // `tetfront check MESH [--surface SURFACE]`: the validity certificate and the quality report.
 
 #include <cstdio>
+#include <stdexcept>
 
 #include "cli_util.hpp"
 #include "tetfront/mesh/certificate.hpp"
@@ -23,10 +24,14 @@ int check(const Args& args) {
       "every interior face shared by two tets from opposite sides, the boundary exactly the\n"
       "surface's triangles (bit for bit), the volumes summing to the enclosed volume (1e-12).\n"
       "Without --surface the mesh's own boundary triangles are the surface (or, if the file has\n"
-      "none, its boundary faces). Prints the quality report; exit status 1 for an invalid mesh.\n\n"
+      "none, its boundary faces). With --refinement the boundary need only refine the surface:\n"
+      "every boundary face on one surface triangle (within 1e-10 of the diagonal), the faces\n"
+      "on each triangle covering its area (the meshes `tetfront mesh --split-surface` writes).\n"
+      "Prints the quality report; exit status 1 for an invalid mesh.\n\n"
       "options");
   opts.add_options()("help,h", "show this help")("surface,s", po::value<std::string>(),
                                                   "the surface the mesh must keep")(
+      "refinement", "with --surface: the boundary may refine the surface at Steiner points")(
       "quiet,q", "print only the verdict");
   po::options_description hidden;
   hidden.add_options()("mesh", po::value<std::string>()->required(), "mesh file");
@@ -45,11 +50,15 @@ int check(const Args& args) {
   } else {
     surface = boundary_of(m);
   }
-  const Certificate c = certify(m, surface);
+  if (vm.count("refinement") && !vm.count("surface"))
+    throw std::invalid_argument("--refinement needs --surface");
+  const Certificate c = vm.count("refinement") ? certify_refinement(m, surface) : certify(m, surface);
   if (!vm.count("quiet")) {
     print_quality(quality_report(m));
     std::printf("volume %.17g, enclosed %.17g, relative difference %.3g\n", c.volume,
                 c.enclosed_volume, c.volume_error);
+    if (vm.count("refinement"))
+      std::printf("%zu surface triangles split by Steiner points on them\n", c.split_triangles);
     for (const auto& p : c.problems) std::printf("  %s\n", p.c_str());
   }
   std::printf("%s: %s\n", file.c_str(), c.valid ? "valid" : "INVALID");

@@ -50,6 +50,10 @@ no_file "$work/needle.mesh" "a refused surface"
 expect 0 "--split-surface meshes it" -- "$tetfront" mesh "$data/good/needle_prism.off" -o "$work/needle.mesh" --split-surface -q
 has err.txt "the surface is split"
 expect 1 "the split mesh is not the surface itself" -- "$tetfront" check "$work/needle.mesh" --surface "$data/good/needle_prism.off"
+expect 0 "the split mesh refines the surface" -- "$tetfront" check "$work/needle.mesh" --surface "$data/good/needle_prism.off" --refinement
+has out.txt "surface triangles split"
+expect 1 "a cube mesh does not refine the needle prism" -- "$tetfront" check "$work/cube_default.mesh" --surface "$data/good/needle_prism.off" --refinement
+expect 1 "--refinement needs --surface" -- "$tetfront" check "$work/needle.mesh" --refinement
 expect 1 "delaunay takes no coarsening" -- "$tetfront" mesh "$data/good/cube.off" -o "$work/cube_dk.mesh" --mesher delaunay -k 1.2
 no_file "$work/cube_dk.mesh" "delaunay with a coarsening factor"
 
