@@ -188,8 +188,9 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
   VolumeResult split;
   double split_left = INFINITY;
   // Layer counts min_layers..max_layers, then the whole domain (the Delaunay method alone).
-  // An AFT stopped by its work budget was cascading into ever smaller tets: its leftover is
-  // large and ragged (femur: 148,000 faces from 7,798), and the whole domain is tried first.
+  // An AFT stopped by its work budget (ever smaller tets, or a front that tests on without
+  // advancing) leaves a large, ragged front (femur: 148,000 faces from 7,798): the whole domain
+  // is tried first.
   constexpr int kWhole = 1 << 30;
   const bool whole_first = delaunay.whole_first_over_budget && r.stats.count("over_budget") &&
                            r.stats.at("over_budget") > 0;

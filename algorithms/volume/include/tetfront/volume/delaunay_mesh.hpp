@@ -52,8 +52,9 @@ struct DelaunayMeshOptions {
   /// the fewest Steiner points left on it (surface_split; its boundary refines the surface,
   /// certify_refinement) instead of failing.
   bool split_surface = false;
-  /// aft+delaunay: when the AFT stopped over its work budget (a cascade of ever smaller tets),
-  /// the whole domain is tried first, and kept if it keeps the surface.
+  /// aft+delaunay: when the AFT stopped over its work budget (ever smaller tets, or a front that
+  /// tests on without advancing), the whole domain is tried first, and kept if it keeps the
+  /// surface.
   bool whole_first_over_budget = true;
 };
 
