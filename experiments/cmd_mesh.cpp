@@ -9,6 +9,7 @@
 #include "tetfront/mesh/io.hpp"
 #include "tetfront/mesh/surface_check.hpp"
 #include "tetfront/pipeline/experiment.hpp"
+#include "tetfront/volume/result.hpp"
 
 namespace tetfront::cli {
 
@@ -64,9 +65,7 @@ int mesh(const Args& args) {
   const auto t0 = std::chrono::steady_clock::now();
   const VolumeResult result = stage(surface);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const Certificate c = result.surface_kept    ? certify_partial(result.mesh, result.leftover, surface)
-                        : result.surface_split ? certify_refinement(result.mesh, surface)
-                                               : certify(result.mesh, boundary_of(result.mesh));
+  const Certificate c = certify_result(result, surface);
   const bool partial_ok = !leftover.empty();
   if (!c.valid || (!result.leftover.triangles.empty() && !partial_ok)) {
     std::fprintf(stderr, "tetfront mesh: the %s result is not a valid mesh of %s; nothing written\n",

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "tetfront/kernel/predicates.hpp"
 #include "tetfront/mesh/certificate.hpp"
@@ -31,6 +32,9 @@ Outcome mesh(const TriangleSoup& s, AftOptions o) {
   return out;
 }
 
+/// The certificate's first problem, for a failure message.
+std::string first_problem(const Certificate& c) { return c.problems.empty() ? "" : c.problems.front(); }
+
 void report(const char* what, const TriangleSoup& s, const Outcome& x) {
   std::cout << "[ aft      ] " << what << ": N_F " << s.triangles.size() << ", N_T "
             << x.r.mesh.tets.size() << ", leftover " << x.r.leftover.triangles.size()
@@ -47,7 +51,7 @@ TEST_P(AftPolicies, StructuredCubeIsCertified) {
   o.size.k = 1.2;
   const Outcome x = mesh(box, o);
   report("box(5)", box, x);
-  EXPECT_TRUE(x.c.valid) << (x.c.problems.empty() ? "" : x.c.problems.front());
+  EXPECT_TRUE(x.c.valid) << first_problem(x.c);
   if (GetParam() == PolicyKind::Exact) {
     EXPECT_EQ(x.r.leftover.triangles.size(), 0u);
     EXPECT_EQ(x.c.volume, x.c.enclosed_volume);
@@ -64,7 +68,7 @@ TEST_P(AftPolicies, StructuredCubeCloses) {
   o.size.k = 1.2;
   const Outcome x = mesh(box, o);
   report("box(9)", box, x);
-  EXPECT_TRUE(x.c.valid) << (x.c.problems.empty() ? "" : x.c.problems.front());
+  EXPECT_TRUE(x.c.valid) << first_problem(x.c);
   if (GetParam() == PolicyKind::Exact) {
     EXPECT_EQ(x.r.leftover.triangles.size(), 0u);
   } else {
@@ -89,7 +93,7 @@ TEST_P(AftPolicies, PlainMethodLeavesACertifiedPartialMesh) {
   o.strict_repairs = 0;
   const Outcome x = mesh(box, o);
   report("box(9), plain", box, x);
-  EXPECT_TRUE(x.c.valid) << (x.c.problems.empty() ? "" : x.c.problems.front());
+  EXPECT_TRUE(x.c.valid) << first_problem(x.c);
   EXPECT_EQ(x.r.stats.at("stars"), 0);
   EXPECT_GE(x.q.q_min, o.min_quality);
 }
@@ -100,7 +104,7 @@ TEST_P(AftPolicies, SphereIsCertified) {
   o.predicates = GetParam();
   const Outcome x = mesh(s, o);
   report("sphere(3)", s, x);
-  EXPECT_TRUE(x.c.valid) << (x.c.problems.empty() ? "" : x.c.problems.front());
+  EXPECT_TRUE(x.c.valid) << first_problem(x.c);
   EXPECT_EQ(x.r.leftover.triangles.size(), 0u);
   EXPECT_GE(x.q.q_min, o.first_round_quality);
 }
@@ -115,12 +119,12 @@ TEST(Aft, SchoenhardtPolyhedronNeedsAndGetsASteinerPoint) {
   o.closing = false;
   o.vicinity = 1e9;  // no new points: the finiteness rule turns every ideal point down
   const Outcome plain = mesh(s, o);
-  EXPECT_TRUE(plain.c.valid) << (plain.c.problems.empty() ? "" : plain.c.problems.front());
+  EXPECT_TRUE(plain.c.valid) << first_problem(plain.c);
   EXPECT_EQ(plain.r.mesh.tets.size(), 0u);
   // The default method closes it.
   const Outcome x = mesh(s, AftOptions{});
   report("Schoenhardt", s, x);
-  EXPECT_TRUE(x.c.valid) << (x.c.problems.empty() ? "" : x.c.problems.front());
+  EXPECT_TRUE(x.c.valid) << first_problem(x.c);
   EXPECT_EQ(x.r.leftover.triangles.size(), 0u);
   EXPECT_GT(x.r.mesh.points.size(), s.points.size());
   EXPECT_GE(x.q.q_min, AftOptions{}.min_quality);
@@ -178,7 +182,7 @@ TEST(Aft, CavityBetweenNestedSurfaces) {
   AftOptions o;
   const Outcome x = mesh(s, o);
   report("box with cavity", s, x);
-  EXPECT_TRUE(x.c.valid) << (x.c.problems.empty() ? "" : x.c.problems.front());
+  EXPECT_TRUE(x.c.valid) << first_problem(x.c);
   EXPECT_NEAR(x.c.enclosed_volume, 1 - 0.064, 1e-12);
   EXPECT_EQ(x.r.leftover.triangles.size(), 0u);
 }
@@ -209,11 +213,11 @@ TEST(Aft, ANeedleFaceGetsItsBestTetNotTheFallback) {
   AftOptions absolute;
   absolute.shape_scale = 0;
   const Outcome a = mesh(s, absolute);
-  EXPECT_TRUE(a.c.valid) << (a.c.problems.empty() ? "" : a.c.problems.front());
+  EXPECT_TRUE(a.c.valid) << first_problem(a.c);
   EXPECT_EQ(a.r.mesh.tets.size(), 0u);
   EXPECT_EQ(a.r.leftover.triangles.size(), 4u);
   const Outcome x = mesh(s, AftOptions{});
-  EXPECT_TRUE(x.c.valid) << (x.c.problems.empty() ? "" : x.c.problems.front());
+  EXPECT_TRUE(x.c.valid) << first_problem(x.c);
   EXPECT_EQ(x.r.leftover.triangles.size(), 0u);
   ASSERT_EQ(x.r.mesh.tets.size(), 1u);
   EXPECT_EQ(x.q.q_min, q_tet);
@@ -242,11 +246,11 @@ TEST(Aft, NeedlesOnABoxFaceAreMeshedByTheAdvancingFront) {
   absolute.shape_scale = 0;
   const Outcome a = mesh(s, absolute);
   report("box(4) with needles, absolute thresholds", s, a);
-  EXPECT_TRUE(a.c.valid) << (a.c.problems.empty() ? "" : a.c.problems.front());
+  EXPECT_TRUE(a.c.valid) << first_problem(a.c);
   EXPECT_GT(a.r.leftover.triangles.size(), 0u);
   const Outcome x = mesh(s, AftOptions{});
   report("box(4) with needles", s, x);
-  EXPECT_TRUE(x.c.valid) << (x.c.problems.empty() ? "" : x.c.problems.front());
+  EXPECT_TRUE(x.c.valid) << first_problem(x.c);
   EXPECT_EQ(x.r.leftover.triangles.size(), 0u);
   // No tet worse than the needles' scaled floor: min_quality * shape_scale * q_tri / q_first.
   const AftOptions d;
@@ -274,7 +278,7 @@ TEST(Aft, WorkBudgetStopsWithACertifiedPartialMesh) {
   o.max_tets_per_face = 1e-9;  // the floor of the budget: 10^4 tets
   o.repairs = 0;
   const Outcome x = mesh(s, o);
-  EXPECT_TRUE(x.c.valid) << (x.c.problems.empty() ? "" : x.c.problems.front());
+  EXPECT_TRUE(x.c.valid) << first_problem(x.c);
   EXPECT_EQ(x.r.stats.at("over_budget"), 1);
   EXPECT_GT(x.r.leftover.triangles.size(), 0u);
   EXPECT_LE(x.r.mesh.tets.size(), 10001u);

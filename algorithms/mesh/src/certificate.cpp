@@ -6,6 +6,7 @@
 #include <numbers>
 #include <sstream>
 #include <unordered_map>
+#include <utility>
 
 #include "tetfront/kernel/measures.hpp"
 #include "tetfront/mesh/face_key.hpp"
@@ -82,8 +83,7 @@ std::size_t open_edges(const std::vector<std::array<std::uint32_t, 3>>& faces) {
   for (const auto& f : faces)
     for (int i = 0; i < 3; ++i) {
       const std::uint32_t a = f[i], b = f[(i + 1) % 3];
-      const std::uint64_t key = (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
-      balance[key] += a < b ? 1 : -1;
+      balance[edge_key(a, b)] += a < b ? 1 : -1;
     }
   return static_cast<std::size_t>(
       std::count_if(balance.begin(), balance.end(), [](const auto& e) { return e.second != 0; }));
@@ -91,16 +91,26 @@ std::size_t open_edges(const std::vector<std::array<std::uint32_t, 3>>& faces) {
 
 }  // namespace
 
-double enclosed_volume(const TriangleSoup& s) {
-  if (s.triangles.empty()) return 0;
-  // Against the centre of the bounding box, where the cone volumes are smallest.
-  Point3 lo = s.points.empty() ? Point3{} : s.points[0], hi = lo;
+namespace {
+
+/// The bounding box of `seed` and the points the triangles use.
+std::pair<Point3, Point3> triangles_box(const TriangleSoup& s, const Point3& seed) {
+  Point3 lo = seed, hi = lo;
   for (const Triangle& t : s.triangles)
     for (VertexId v : t.v) {
       const Point3& p = s.point(v);
       lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
       hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
     }
+  return {lo, hi};
+}
+
+}  // namespace
+
+double enclosed_volume(const TriangleSoup& s) {
+  if (s.triangles.empty()) return 0;
+  // Against the centre of the bounding box, where the cone volumes are smallest.
+  const auto [lo, hi] = triangles_box(s, s.points.empty() ? Point3{} : s.points[0]);
   const Point3 r{lo.x / 2 + hi.x / 2, lo.y / 2 + hi.y / 2, lo.z / 2 + hi.z / 2};
   Sum sum;
   for (const Triangle& t : s.triangles)
@@ -329,13 +339,7 @@ Certificate certify_refinement(const TetMesh& m, const TriangleSoup& surface) {
     }
   if (surface.triangles.empty()) return c;
   // A grid of about one cell per surface triangle; each triangle in the cells its box meets.
-  Point3 lo = surface.point(surface.triangles[0].v[0]), hi = lo;
-  for (const Triangle& t : surface.triangles)
-    for (VertexId v : t.v) {
-      const Point3& p = surface.point(v);
-      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-    }
+  const auto [lo, hi] = triangles_box(surface, surface.point(surface.triangles[0].v[0]));
   const double diag = std::sqrt(dot3(minus(hi, lo), minus(hi, lo)));
   const double tol = 1e-10 * diag;
   const int n = std::clamp(static_cast<int>(std::cbrt(double(surface.triangles.size()))), 1, 256);

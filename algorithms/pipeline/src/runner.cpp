@@ -9,6 +9,7 @@
 #include "tetfront/kernel/measures.hpp"
 #include "tetfront/mesh/surface_check.hpp"
 #include "tetfront/pipeline/experiment.hpp"
+#include "tetfront/volume/result.hpp"
 
 namespace tetfront {
 namespace {
@@ -75,12 +76,7 @@ std::vector<RunRecord> run_experiment(const Experiment& e, const RunOptions& o) 
     r.leftover_faces = result.leftover.triangles.size();
     r.stats = result.stats;
     r.surface_kept = result.surface_kept;
-    // A mesher that keeps the surface is certified against it (with its leftover front); one
-    // that splits it at Steiner points, as a refinement of it; one that remeshes it, against its
-    // own boundary.
-    const Certificate c = result.surface_kept    ? certify_partial(result.mesh, result.leftover, surface)
-                          : result.surface_split ? certify_refinement(result.mesh, surface)
-                                                 : certify(result.mesh, boundary_of(result.mesh));
+    const Certificate c = certify_result(result, surface);
     r.valid = c.valid;
     if (!c.problems.empty()) r.first_problem = c.problems.front();
     r.volume_fraction = c.volume / enclosed_volume(surface);

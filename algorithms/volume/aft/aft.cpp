@@ -376,11 +376,6 @@ class Aft {
     f.scale = shape_scale(f);
   }
 
-  static std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
-    if (a > b) std::swap(a, b);
-    return (std::uint64_t{a} << 32) | b;
-  }
-
   /// The face's threshold scale (AftOptions::shape_scale): below 1 only on input faces and on
   /// faces whose shortest edge is an input edge, whose shape caps the quality of their tets.
   double shape_scale(const aft::FaceRec& f) const {

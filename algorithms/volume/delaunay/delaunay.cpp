@@ -5,6 +5,7 @@
 #include <string>
 
 #include "tetfront/kernel/predicates.hpp"
+#include "tetfront/mesh/face_key.hpp"
 #include "tetfront/spatial/spatial_sort.hpp"
 
 namespace tetfront {
@@ -256,7 +257,7 @@ std::uint32_t Delaunay3::insert_vertex(std::uint32_t idx, std::uint32_t hint, co
         if (k == j || k == m) continue;
         (a == kNone ? a : e) = c.v[k];
       }
-      const std::uint64_t key = (std::uint64_t{std::min(a, e)} << 32) | std::max(a, e);
+      const std::uint64_t key = edge_key(a, e);
       std::size_t h = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> shift);
       for (;; h = (h + 1) & (table - 1)) {
         EdgeSlot& slot = edges_[h];

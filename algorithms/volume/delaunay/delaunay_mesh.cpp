@@ -179,7 +179,6 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
   // A valid cavity mesh whose worst tet is below accept_quality is kept as a candidate while
   // up to quality_layers more layers are tried for a better one.
   std::string why;
-  bool whole = false;
   VolumeResult best;
   double best_q = -1;
   int first_ok = -1;
@@ -205,7 +204,7 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
     std::vector<bool> keep;
     TriangleSoup cavity;
     grow_cavity(r.mesh, r.leftover, layers, keep, cavity);
-    whole = std::find(keep.begin(), keep.end(), true) == keep.end();
+    const bool whole = std::find(keep.begin(), keep.end(), true) == keep.end();
     if (whole && tried_whole) continue;  // the same attempt again
     tried_whole = tried_whole || whole;
     // The whole domain is the input itself, as given (the Delaunay method depends on the order
@@ -234,7 +233,7 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
       why = "Steiner points left on the cavity's surface";
       continue;
     }
-    const Certificate c = d.surface_kept ? certify(d.mesh, cavity) : certify_refinement(d.mesh, cavity);
+    const Certificate c = certify_result(d, cavity);
     if (!c.valid) {
       why = c.problems.empty() ? "invalid cavity mesh" : c.problems.front();
       continue;

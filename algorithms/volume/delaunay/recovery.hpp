@@ -26,11 +26,6 @@ namespace tetfront::delaunay_detail {
 using u32 = std::uint32_t;
 constexpr u32 kNone = 0xffffffffu;
 
-inline std::uint64_t edge_key(u32 a, u32 b) {
-  if (a > b) std::swap(a, b);
-  return (std::uint64_t{a} << 32) | b;
-}
-
 inline Point3 lerp(const Point3& a, const Point3& b, double t) {
   return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z)};
 }

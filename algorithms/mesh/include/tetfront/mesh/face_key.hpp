@@ -38,4 +38,10 @@ inline FaceKey face_key(const std::array<std::uint32_t, 3>& f) {
   return face_key(f, ignored);
 }
 
+/// An edge's vertex pair as one key, whatever the order of a and b.
+inline std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
+  if (a > b) std::swap(a, b);
+  return (std::uint64_t{a} << 32) | b;
+}
+
 }  // namespace tetfront

@@ -4,6 +4,7 @@
 #include <map>
 #include <string>
 
+#include "tetfront/mesh/certificate.hpp"
 #include "tetfront/mesh/tet_mesh.hpp"
 #include "tetfront/mesh/triangle_soup.hpp"
 
@@ -18,5 +19,13 @@ struct VolumeResult {
   bool surface_split = false;
   std::map<std::string, double> stats;  ///< mesher-specific counters and timings
 };
+
+/// The certificate a result must pass: against the surface, with its leftover front, when it
+/// keeps the surface; as a refinement of it when split; against its own boundary when remeshed.
+inline Certificate certify_result(const VolumeResult& r, const TriangleSoup& surface) {
+  if (r.surface_kept) return certify_partial(r.mesh, r.leftover, surface);
+  if (r.surface_split) return certify_refinement(r.mesh, surface);
+  return certify(r.mesh, boundary_of(r.mesh));
+}
 
 }  // namespace tetfront
