@@ -297,31 +297,40 @@ double area(const Point3& a, const Point3& b, const Point3& c) {
 }
 
 /// Squared distance from p to the closed triangle abc (the closest point by Voronoi regions).
+/// |p - x|^2 for the point x of segment xy nearest p.
+double dist2_to_segment(const Point3& p, const Point3& x, const Point3& y) {
+  const Point3 d = minus(y, x);
+  const double dd = dot3(d, d);
+  const double t = dd > 0 ? std::clamp(dot3(minus(p, x), d) / dd, 0.0, 1.0) : 0.0;
+  const Point3 q{x.x + t * d.x, x.y + t * d.y, x.z + t * d.z};
+  return dot3(minus(p, q), minus(p, q));
+}
+
+/// The squared distance from p to triangle abc, well-conditioned on needles and caps: the
+/// distance to the plane where p projects inside, to the nearest edge otherwise. The normal is
+/// the cross product of the two shorter edges (at the largest angle), so that a needle's long
+/// edges, nearly parallel, do not lose its width; a point that projects next to an edge, inside
+/// or out up to rounding, is measured to the edge. (The textbook closest-point region tests
+/// difference products of the edge vectors and lost a needle's width: a point on one, 1e-4 wide,
+/// was found 1e-7 away from it.)
 double dist2_to_triangle(const Point3& p, const Point3& a, const Point3& b, const Point3& c) {
-  const Point3 ab = minus(b, a), ac = minus(c, a), ap = minus(p, a);
-  auto at = [&](double u, double v) {  // p - (a + u ab + v ac)
-    const Point3 q{a.x + u * ab.x + v * ac.x, a.y + u * ab.y + v * ac.y, a.z + u * ab.z + v * ac.z};
-    return dot3(minus(p, q), minus(p, q));
-  };
-  const double d1 = dot3(ab, ap), d2 = dot3(ac, ap);
-  if (d1 <= 0 && d2 <= 0) return at(0, 0);
-  const Point3 bp = minus(p, b);
-  const double d3 = dot3(ab, bp), d4 = dot3(ac, bp);
-  if (d3 >= 0 && d4 <= d3) return at(1, 0);
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return at(d1 / (d1 - d3), 0);
-  const Point3 cp = minus(p, c);
-  const double d5 = dot3(ab, cp), d6 = dot3(ac, cp);
-  if (d6 >= 0 && d5 <= d6) return at(0, 1);
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return at(0, d2 / (d2 - d6));
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
-    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return at(1 - w, w);
+  const Point3* v[3] = {&a, &b, &c};
+  // The vertex opposite the longest edge.
+  int k = 0;
+  double longest = -1;
+  for (int i = 0; i < 3; ++i) {
+    const Point3 e = minus(*v[(i + 2) % 3], *v[(i + 1) % 3]);
+    if (dot3(e, e) > longest) longest = dot3(e, e), k = i;
   }
-  const double denom = 1 / (va + vb + vc);
-  return at(vb * denom, vc * denom);
+  const Point3 &x = *v[k], &y = *v[(k + 1) % 3], &z = *v[(k + 2) % 3];
+  const Point3 n = cross3(minus(y, x), minus(z, x));
+  const double nn = dot3(n, n);
+  auto inner = [&](const Point3& s, const Point3& t) { return dot3(cross3(minus(t, s), minus(p, s)), n) >= 0; };
+  if (nn > 0 && inner(x, y) && inner(y, z) && inner(z, x)) {
+    const double h = dot3(minus(p, x), n);
+    return h * h / nn;
+  }
+  return std::min({dist2_to_segment(p, a, b), dist2_to_segment(p, b, c), dist2_to_segment(p, c, a)});
 }
 
 }  // namespace
