@@ -13,4 +13,5 @@ target_include_directories(volume_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..
                            ${PROJECT_SOURCE_DIR}/algorithms/volume/compare)
 target_link_libraries(volume_tests PRIVATE tetfront_volume tetfront_surface tetfront_mesh CGAL::CGAL GTest::gtest_main)
 target_compile_options(volume_tests PRIVATE -Wall -Wextra)
+target_compile_definitions(volume_tests PRIVATE TETFRONT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")
 gtest_discover_tests(volume_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900)

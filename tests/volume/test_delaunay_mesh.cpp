@@ -12,8 +12,10 @@
 
 #include "support/meshes.hpp"
 #include "tetfront/mesh/certificate.hpp"
+#include "tetfront/mesh/io.hpp"
 #include "tetfront/surface/builtin.hpp"
 #include "tetfront/volume/delaunay_mesh.hpp"
+#include "tetfront/volume/result.hpp"
 
 namespace tetfront {
 namespace {
@@ -105,6 +107,21 @@ TEST(DelaunayMesh, FanPrismsKeepTheirSurface) {
         }
   EXPECT_GT(collapsed, 0);  // both last resorts are taken somewhere in the sweep
   EXPECT_GT(remeshed, 0);
+}
+
+// A prism over 32 random points on the circle (tests/data/volume/random_prism_32.off; needles
+// in its caps), where some Steiner points stay on the surface. A point the conformity recovery
+// has moved off the surface is interior from then on: before, a later collapse could take a
+// neighbour on the same input edge onto it (the recovery still had it on that edge), and the
+// boundary got faces off the surface (the refinement certificate rejected the result). Now the
+// split result certifies.
+TEST(DelaunayMesh, NothingCollapsesOntoAPointMovedOffTheSurface) {
+  const TriangleSoup s = read_surface(std::string(TETFRONT_TEST_DATA) + "/volume/random_prism_32.off");
+  const VolumeResult r = mesh_delaunay(s);
+  EXPECT_TRUE(r.surface_split);
+  const Certificate c = certify_result(r, s);
+  EXPECT_TRUE(c.valid) << (c.problems.empty() ? "" : c.problems.front());
+  EXPECT_EQ(c.off_surface, 0u);
 }
 
 TEST(DelaunayMesh, RefinementInsideLiftsTheWorstTet) {

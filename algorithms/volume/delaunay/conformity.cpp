@@ -304,21 +304,32 @@ class Conformity {
         boundary_[face_key(f)] = f;
       }
       if (w == 0) points_[v] = place[0];
+      if (!wedges[w].fan.empty()) mark_moved(id);
     }
     return true;
   }
 
-  /// The input face a triangle lies on, or kNone (points remesh_star() adds lie on none).
+  /// The input face a triangle lies on, or kNone (points remesh_star() adds and points moved
+  /// off the surface lie on none).
   u32 input_face(const std::array<u32, 3>& f) const {
     const u32 n = static_cast<u32>(r_.dt().points().size());
+    if (moved(f[0]) || moved(f[1]) || moved(f[2])) return kNone;
     const u32 a = base(f[0]), b = base(f[1]), c = base(f[2]);
     return a < n && b < n && c < n ? r_.face_of(a, b, c) : kNone;
   }
 
-  /// Where a point lies (copies and the points remesh_star() adds included).
+  /// Where a point lies (copies and the points remesh_star() adds included). A Steiner point
+  /// moved off the surface is interior from then on, whatever the recovery recorded: a
+  /// collapse onto it, or a fan through it, would put boundary faces off the surface.
   Kind kind(u32 u) const {
+    if (moved(u)) return Kind::Interior;
     const u32 b = base(u);
     return b < r_.dt().points().size() ? r_.kind(b) : Kind::Interior;
+  }
+  bool moved(u32 u) const { return u < moved_.size() && moved_[u]; }
+  void mark_moved(u32 u) {
+    if (u >= moved_.size()) moved_.resize(u + 1, 0);
+    moved_[u] = 1;
   }
 
   /// For a point of one wedge whose star has no kernel: the star, then the star grown by the
@@ -742,6 +753,7 @@ class Conformity {
   ConformityFailures fails_;
   std::size_t collapsed_ = 0;  // points collapsed onto a neighbour
   std::size_t remeshed_ = 0;   // points whose (grown) star was meshed afresh
+  std::vector<char> moved_;    // Steiner points (and copies) moved off the surface
   static thread_local int nesting_;  // remesh_star() inside remesh_star()
   std::unordered_map<u32, int> remesh_tries_;
   bool last_resort_ = false;  // run()'s passes after moving alone made no progress
