@@ -232,6 +232,21 @@ TEST(AftDelaunay, SplitSurfaceWhereNoAttemptKeepsIt) {
   for (const Triangle& t : r.mesh.boundary) EXPECT_EQ(t.label, 1);
 }
 
+// A cavity mesh with points left on the cavity's faces between it and the AFT's tets splits
+// those faces on one side only: such an attempt is no split candidate (the merged mesh would not
+// conform); the pipeline takes another. A prism over 32 random angles, 1 high
+// (tests/data/volume/random_prism_32_tall.off), where the first split attempt was such a one.
+TEST(AftDelaunay, SplitSurfaceOnlyWhereTheMergedMeshConforms) {
+  const TriangleSoup s = read_surface(std::string(TETFRONT_TEST_DATA) + "/volume/random_prism_32_tall.off");
+  DelaunayMeshOptions split;
+  split.split_surface = true;
+  const VolumeResult r = mesh_aft_delaunay(s, AftOptions{}, split);
+  ASSERT_TRUE(r.surface_split);
+  const Certificate c = certify_refinement(r.mesh, s);
+  EXPECT_TRUE(c.valid) << (c.problems.empty() ? "" : c.problems.front());
+  EXPECT_EQ(c.off_surface, 0u);
+}
+
 // An AFT stopped by its work budget leaves a large ragged front: the whole domain is tried first
 // and kept when it keeps the surface. (Here the cavity first, whole_first_over_budget = false,
 // takes 42 s: the attempt on the leftover's cavity fails after 40 s, and one layer more is the

@@ -50,7 +50,8 @@ struct DelaunayMeshOptions {
   int quality_layers = 2;
   /// aft+delaunay: when no attempt keeps the surface, return the valid mesh of the attempt with
   /// the fewest Steiner points left on it (surface_split; its boundary refines the surface,
-  /// certify_refinement) instead of failing.
+  /// certify_refinement) instead of failing. Attempts that leave points on the cavity's faces
+  /// between it and the AFT's tets (the merged mesh would not conform there) are none.
   bool split_surface = false;
   /// aft+delaunay: when the AFT stopped over its work budget (ever smaller tets, or a front that
   /// tests on without advancing), the whole domain is tried first, and kept if it keeps the
