@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -167,19 +168,33 @@ TEST(RefinementCertificate, AcceptsASurfaceSplitAtAPointOnIt) {
   EXPECT_EQ(off.uncovered, 1u);
 }
 
-// Needles (here 1e-4 wide and 2 long, as in the caps of prisms over random angles): the
+// Needles (1e-3 to 1e-6 wide and 2 long, as in the caps of prisms over random angles): the
 // distance from a point to the triangle is found well-conditioned, from the plane and the edges.
 // (The closest-point region tests of the textbook form difference products of the edge vectors,
 // which lose the width of a needle: a point on it was found 1e-7 away, and the refinement was
-// rejected.)
+// rejected.) A point 1e-8 off the needle's plane is still found off the surface.
 TEST(RefinementCertificate, AcceptsSplitNeedles) {
   for (double width : {1e-3, 1e-4, 1e-5, 1e-6}) {
     // Bottom cap (0, 2, 1): the needle, its short edge from vertex 1 to 2, its long edges
     // from vertex 0 across the circle (not along an axis: points on them are rounded).
-    const TriangleSoup prism =
-        test::prism_over_angles({0.3, 2.0, 2.0 + width, 4.8}, 0.3, 1.0);
+    const TriangleSoup prism = test::prism_over_angles({0.3, 2.0, 2.0 + width, 4.8}, 0.3, 1.0);
     Point3 inside{0, 0, 0.15};
     for (int k = 0; k < 4; ++k) inside = {inside.x + prism.points[k].x / 4, inside.y + prism.points[k].y / 4, 0.15};
+    // The refined surface r, meshed as a cone: a refinement of the prism splitting `split` of
+    // its triangles, or (off) not one.
+    auto expect_refinement = [&](const TriangleSoup& r, unsigned split, bool off, const std::string& what) {
+      const TetMesh m = cone(r, inside);
+      const Certificate own = certify(m, r);
+      ASSERT_TRUE(own.valid) << what << ": " << (own.problems.empty() ? "" : own.problems.front());
+      const Certificate cert = certify_refinement(m, prism);
+      if (off) {
+        EXPECT_FALSE(cert.valid) << what;
+        EXPECT_GT(cert.off_surface, 0u) << what;
+        return;
+      }
+      EXPECT_TRUE(cert.valid) << what << ": " << (cert.problems.empty() ? "" : cert.problems.front());
+      EXPECT_EQ(cert.split_triangles, split) << what;
+    };
     std::size_t needle = prism.triangles.size();
     for (std::size_t i = 0; i < prism.triangles.size(); ++i) {
       const Triangle& t = prism.triangles[i];
@@ -188,23 +203,23 @@ TEST(RefinementCertificate, AcceptsSplitNeedles) {
     }
     ASSERT_LT(needle, prism.triangles.size());
     const Triangle t = prism.triangles[needle];
-    for (double u : {1.0 / 3, 0.01, 0.99}) {
-      // A point inside the needle (rounded), the needle cut into three at it.
-      TriangleSoup r = prism;
-      const Point3 &a = prism.point(t.v[0]), &b = prism.point(t.v[1]), &c = prism.point(t.v[2]);
-      const double w = (1 - u) / 2;
-      r.points.push_back({u * a.x + w * (b.x + c.x), u * a.y + w * (b.y + c.y), 0.0});
-      const VertexId s(static_cast<std::uint32_t>(r.points.size() - 1));
-      r.triangles[needle] = {{t.v[0], t.v[1], s}, t.label};
-      r.triangles.push_back({{t.v[1], t.v[2], s}, t.label});
-      r.triangles.push_back({{t.v[2], t.v[0], s}, t.label});
-      const TetMesh m = cone(r, inside);
-      ASSERT_TRUE(certify(m, r).valid) << width << " " << u;
-      const Certificate cert = certify_refinement(m, prism);
-      EXPECT_TRUE(cert.valid) << "width " << width << " u " << u << ": "
-                              << (cert.problems.empty() ? "" : cert.problems.front());
-      EXPECT_EQ(cert.split_triangles, 1u);
-    }
+    for (double u : {1.0 / 3, 0.01, 0.99})
+      for (double z : {0.0, -1e-8}) {
+        // A point inside the needle (rounded), the needle cut into three at it; off the plane
+        // (by 30 times the certificate's tolerance) only at the centroid, where the cone's tets
+        // on it stay positive.
+        if (z != 0 && u != 1.0 / 3) continue;
+        TriangleSoup r = prism;
+        const Point3 &a = prism.point(t.v[0]), &b = prism.point(t.v[1]), &c = prism.point(t.v[2]);
+        const double w = (1 - u) / 2;
+        r.points.push_back({u * a.x + w * (b.x + c.x), u * a.y + w * (b.y + c.y), z});
+        const VertexId s(static_cast<std::uint32_t>(r.points.size() - 1));
+        r.triangles[needle] = {{t.v[0], t.v[1], s}, t.label};
+        r.triangles.push_back({{t.v[1], t.v[2], s}, t.label});
+        r.triangles.push_back({{t.v[2], t.v[0], s}, t.label});
+        expect_refinement(r, 1, z != 0,
+                          "width " + std::to_string(width) + " u " + std::to_string(u) + " z " + std::to_string(z));
+      }
     // Points on the needle's long edge from vertex 0 to 2 (rounded), both triangles on it split.
     for (double u : {0.5, 0.3, 0.999}) {
       TriangleSoup r = prism;
@@ -213,22 +228,17 @@ TEST(RefinementCertificate, AcceptsSplitNeedles) {
       const VertexId s(static_cast<std::uint32_t>(r.points.size() - 1));
       int split = 0;
       for (std::size_t i = 0, n = r.triangles.size(); i < n; ++i) {
-        const Triangle t = r.triangles[i];
+        const Triangle f = r.triangles[i];
         for (int k = 0; k < 3; ++k) {
-          const VertexId x = t.v[k], y = t.v[(k + 1) % 3], z = t.v[(k + 2) % 3];
+          const VertexId x = f.v[k], y = f.v[(k + 1) % 3], z = f.v[(k + 2) % 3];
           if (!((x.value == 0 && y.value == 2) || (x.value == 2 && y.value == 0))) continue;
-          r.triangles[i] = {{x, s, z}, t.label};
-          r.triangles.push_back({{s, y, z}, t.label});
+          r.triangles[i] = {{x, s, z}, f.label};
+          r.triangles.push_back({{s, y, z}, f.label});
           ++split;
         }
       }
       ASSERT_EQ(split, 2);
-      const TetMesh m = cone(r, inside);
-      ASSERT_TRUE(certify(m, r).valid) << width << " " << u;
-      const Certificate cert = certify_refinement(m, prism);
-      EXPECT_TRUE(cert.valid) << "width " << width << " edge u " << u << ": "
-                              << (cert.problems.empty() ? "" : cert.problems.front());
-      EXPECT_EQ(cert.split_triangles, 2u);
+      expect_refinement(r, 2, false, "width " + std::to_string(width) + " edge u " + std::to_string(u));
     }
   }
 }
