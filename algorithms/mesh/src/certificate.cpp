@@ -296,7 +296,6 @@ double area(const Point3& a, const Point3& b, const Point3& c) {
   return 0.5 * std::sqrt(dot3(cross3(minus(b, a), minus(c, a)), cross3(minus(b, a), minus(c, a))));
 }
 
-/// Squared distance from p to the closed triangle abc (the closest point by Voronoi regions).
 /// |p - x|^2 for the point x of segment xy nearest p.
 double dist2_to_segment(const Point3& p, const Point3& x, const Point3& y) {
   const Point3 d = minus(y, x);
@@ -311,8 +310,8 @@ double dist2_to_segment(const Point3& p, const Point3& x, const Point3& y) {
 /// the cross product of the two shorter edges (at the largest angle), so that a needle's long
 /// edges, nearly parallel, do not lose its width; a point that projects next to an edge, inside
 /// or out up to rounding, is measured to the edge. (The textbook closest-point region tests
-/// difference products of the edge vectors and lost a needle's width: a point on one, 1e-4 wide,
-/// was found 1e-7 away from it.)
+/// difference products of the edge vectors and lost a needle's width: a point on one, 3e-5 wide,
+/// was found 9e-8 away from it.)
 double dist2_to_triangle(const Point3& p, const Point3& a, const Point3& b, const Point3& c) {
   const Point3* v[3] = {&a, &b, &c};
   // The vertex opposite the longest edge.
@@ -320,7 +319,8 @@ double dist2_to_triangle(const Point3& p, const Point3& a, const Point3& b, cons
   double longest = -1;
   for (int i = 0; i < 3; ++i) {
     const Point3 e = minus(*v[(i + 2) % 3], *v[(i + 1) % 3]);
-    if (dot3(e, e) > longest) longest = dot3(e, e), k = i;
+    const double l2 = dot3(e, e);
+    if (l2 > longest) longest = l2, k = i;
   }
   const Point3 &x = *v[k], &y = *v[(k + 1) % 3], &z = *v[(k + 2) % 3];
   const Point3 n = cross3(minus(y, x), minus(z, x));

@@ -271,16 +271,13 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
     const double q = quality_report(out.mesh).q_min;
     out.stats["q_min"] = q;
     if (!d.surface_kept) {  // a candidate should no attempt keep the surface
+      why = "Steiner points left on the cavity's surface";
       // Points left on the cavity's faces between it and the AFT's tets split those faces on
       // one side only: the merged mesh must refine the input surface itself.
-      const Certificate mc = certify_refinement(out.mesh, surface);
-      if (!mc.valid) {
-        why = "Steiner points left on the cavity's surface";
-        continue;
+      if (certify_refinement(out.mesh, surface).valid) {
+        split_left = left;
+        split = std::move(out);
       }
-      split_left = left;
-      split = std::move(out);
-      why = "Steiner points left on the cavity's surface";
       continue;
     }
     if (first_ok < 0) first_ok = layers;
