@@ -2,5 +2,6 @@
 add_subdirectory(mesh)
 add_subdirectory(spatial)
 add_subdirectory(surface)
+add_subdirectory(improve)
 add_subdirectory(pipeline)
 add_subdirectory(volume)

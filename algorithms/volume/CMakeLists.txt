@@ -20,7 +20,7 @@ add_library(tetfront_volume
 add_library(tetfront::volume ALIAS tetfront_volume)
 target_include_directories(tetfront_volume PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(tetfront_volume SYSTEM PRIVATE ${GMSH_INCLUDE_DIR} ${NGLIB_INCLUDE_DIR})
-target_link_libraries(tetfront_volume PUBLIC tetfront_mesh
+target_link_libraries(tetfront_volume PUBLIC tetfront_mesh tetfront_improve
                       PRIVATE CGAL::CGAL ${GMSH_LIB} ${NGLIB} ${NGMESH_LIB})
 target_compile_options(tetfront_volume PRIVATE -Wall -Wextra)
 

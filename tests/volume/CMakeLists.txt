@@ -5,6 +5,7 @@ add_executable(volume_tests test_aft.cpp
   test_cgal_mesh3.cpp
   test_delaunay.cpp
   test_delaunay_mesh.cpp
+  test_improve.cpp
   test_compare_meshers.cpp
   test_compare_common.cpp
 )

@@ -12,6 +12,7 @@
 
 #include "conformity.hpp"
 #include "recovery.hpp"
+#include "tetfront/improve/improve.hpp"
 #include "tetfront/mesh/certificate.hpp"
 #include "tetfront/mesh/face_key.hpp"
 #include "tetfront/mesh/tet_mesh.hpp"
@@ -67,7 +68,14 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
                                  : 0;
   Conformed conf = conform(rec, rec.inside_cells(), labels);
   const std::size_t left = conf.left;
-  const TetMesh& m = conf.mesh;
+  TetMesh& m = conf.mesh;
+  ImproveStats imp;
+  if (options.improve_quality > 0) {
+    ImproveOptions io;
+    io.target = options.improve_quality;
+    io.max_passes = options.improve_passes;
+    imp = improve_mesh(m, io);
+  }
 
   // Back to the surface's numbering; the Steiner points the tets use after its points (points
   // collapsed or remeshed away are used by none).
@@ -108,6 +116,14 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
   s["conformity_failed_polygon"] = double(conf.failures.polygon);
   s["conformity_failed_position"] = double(conf.failures.position);
   s["conformity_failed_fit"] = double(conf.failures.fit);
+  s["improve_edge_removals"] = double(imp.edge_removals);
+  s["improve_flips23"] = double(imp.flips23);
+  s["improve_flips32"] = double(imp.flips32);
+  s["improve_smoothed"] = double(imp.smoothed);
+  s["improve_inserted"] = double(imp.inserted);
+  s["improve_collapsed"] = double(imp.collapsed);
+  s["improve_passes"] = double(imp.passes);
+  if (imp.passes) s["q_min_before_improve"] = imp.q_before;
   s["recovery_seconds"] = t_recover;
   s["seconds"] = seconds_since(t0);
   return result;

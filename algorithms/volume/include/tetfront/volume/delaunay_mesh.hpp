@@ -39,6 +39,11 @@ struct DelaunayMeshOptions {
   /// inserted where they take no surface face or edge (0: none, the paper's method).
   double refine_quality = 0.2;
   std::size_t max_refine_points = 0;  ///< cap on refinement points (0: 4 N_V + 1000)
+  /// Sliver removal, the method's last step: tets of q_T below this are improved by flips and
+  /// by moving the method's inner points (improve.hpp), the surface and every point on it kept
+  /// (0: none, the paper's method).
+  double improve_quality = 0.05;
+  int improve_passes = 8;  ///< passes of sliver removal
   /// aft+delaunay: where the cavity the AFT left cannot be meshed with its surface kept, the
   /// cavity grown by one layer of the AFT's tets after another is tried, up to this many, and
   /// then the whole domain (the Delaunay method on the input alone).

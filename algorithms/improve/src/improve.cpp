@@ -1,0 +1,547 @@
+#include "tetfront/improve/improve.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "tetfront/kernel/measures.hpp"
+#include "tetfront/kernel/predicates.hpp"
+#include "tetfront/mesh/face_key.hpp"
+
+namespace tetfront {
+namespace {
+
+using u32 = std::uint32_t;
+constexpr u32 kNone = 0xffffffffu;
+constexpr double kWorst = -std::numeric_limits<double>::infinity();
+constexpr std::size_t kMaxRing = 10;  // edge removal for up to this many tets around the edge
+
+using Tet = std::array<u32, 4>;
+
+class Improver {
+ public:
+  Improver(TetMesh& m, const ImproveOptions& o) : m_(m), o_(o), P_(m.points) {
+    vt_.resize(P_.size());
+    for (std::size_t t = 0; t < m.tets.size(); ++t) {
+      const auto& x = m.tets[t];
+      add({x[0].value, x[1].value, x[2].value, x[3].value}, m.region.empty() ? 0 : m.region[t]);
+    }
+    fixed_.assign(P_.size(), 0);
+    for (const auto& [k, s] : faces_)
+      if (s[1] == kNone) {
+        boundary_.insert(k);
+        for (u32 v : k.v) fixed_[v] = 1;
+      }
+  }
+
+  ImproveStats run() {
+    ImproveStats st;
+    st.q_before = q_min();
+    std::vector<std::pair<double, u32>> bad;
+    for (int pass = 0; pass < o_.max_passes; ++pass) {
+      bad.clear();
+      for (u32 t = 0; t < T_.size(); ++t)
+        if (alive_[t] && q_[t] < o_.target) bad.push_back({q_[t], t});
+      std::sort(bad.begin(), bad.end());
+      std::size_t changed = 0;
+      for (const auto& [q, t] : bad)
+        if (alive_[t] && q_[t] < o_.target && improve(t, st)) ++changed;
+      st.passes = pass + 1;
+      if (changed == 0) break;
+    }
+    // Back into the mesh: the live tets in the order they were made.
+    m_.tets.clear();
+    m_.region.clear();
+    for (u32 t = 0; t < T_.size(); ++t)
+      if (alive_[t]) {
+        m_.tets.push_back({VertexId(T_[t][0]), VertexId(T_[t][1]), VertexId(T_[t][2]), VertexId(T_[t][3])});
+        m_.region.push_back(region_[t]);
+      }
+    st.q_after = q_min();
+    return st;
+  }
+
+ private:
+  double q_min() const {
+    double q = std::numeric_limits<double>::infinity();
+    for (u32 t = 0; t < T_.size(); ++t)
+      if (alive_[t]) q = std::min(q, q_[t]);
+    return T_.empty() ? 0 : q;
+  }
+  double quality_of(const Tet& t) const { return quality(P_[t[0]], P_[t[1]], P_[t[2]], P_[t[3]]); }
+  bool positive(const Tet& t) const {
+    return orient3d(P_[t[0]], P_[t[1]], P_[t[2]], P_[t[3]]) == Sign::Positive;
+  }
+  static FaceKey key(const Tet& t, int i) {
+    const auto& l = kTetFaces[i];
+    return face_key({t[l[0]], t[l[1]], t[l[2]]});
+  }
+
+  u32 add(const Tet& t, int region) {
+    const u32 id = static_cast<u32>(T_.size());
+    T_.push_back(t);
+    region_.push_back(region);
+    alive_.push_back(1);
+    q_.push_back(quality_of(t));
+    for (int i = 0; i < 4; ++i) {
+      auto& s = faces_.try_emplace(key(t, i), std::array<u32, 2>{kNone, kNone}).first->second;
+      if (s[0] == kNone) s[0] = id;
+      else if (s[1] == kNone) s[1] = id;
+      else
+        throw std::invalid_argument("improve_mesh: a face of tet " + std::to_string(id) +
+                                    " is shared by three or more tets");
+      vt_[t[i]].push_back(id);
+    }
+    return id;
+  }
+  void kill(u32 id) {
+    alive_[id] = 0;
+    for (int i = 0; i < 4; ++i) {
+      const auto it = faces_.find(key(T_[id], i));
+      auto& s = it->second;
+      if (s[0] == id) s[0] = s[1];
+      s[1] = kNone;
+      if (s[0] == kNone) faces_.erase(it);
+    }
+  }
+  /// The live tets on v (the list compacted on the way).
+  const std::vector<u32>& star(u32 v) {
+    auto& s = vt_[v];
+    s.erase(std::remove_if(s.begin(), s.end(), [&](u32 t) { return !alive_[t]; }), s.end());
+    return s;
+  }
+  bool has_face(u32 a, u32 b, u32 c) const { return faces_.count(face_key({a, b, c})) > 0; }
+
+  bool improve(u32 t, ImproveStats& st) {
+    const Tet x = T_[t];
+    if (o_.flips) {
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j)
+          if (remove_edge(x[i], x[j], st)) return true;
+      for (int i = 0; i < 4; ++i)
+        if (flip23(t, i)) {
+          ++st.flips23;
+          return true;
+        }
+    }
+    if (o_.smooth)
+      for (u32 v : x)
+        if (!fixed_[v] && smooth(v)) {
+          ++st.smoothed;
+          return true;
+        }
+    if (o_.collapse)
+      for (u32 v : x)
+        if (!fixed_[v] && alive_[t] && collapse(v)) {
+          ++st.collapsed;
+          return true;
+        }
+    if (o_.insert && insert_point(t)) {
+      ++st.inserted;
+      return true;
+    }
+    return false;
+  }
+
+  /// Removes inner vertex v by collapsing it onto the neighbour w where the worst of the new
+  /// tets is best: the tets on edge vw go, the others on v get w instead. Only when every new
+  /// tet is positive, the faces still match (two tets each, the boundary's one) and the worst
+  /// new tet beats the worst of v's star.
+  bool collapse(u32 v) {
+    const std::vector<u32> tets = star(v);
+    double old = INFINITY;
+    std::vector<u32> nbrs;
+    for (u32 t : tets) {
+      old = std::min(old, q_[t]);
+      for (u32 w : T_[t])
+        if (w != v && std::find(nbrs.begin(), nbrs.end(), w) == nbrs.end()) nbrs.push_back(w);
+    }
+    std::sort(nbrs.begin(), nbrs.end());
+    double best_q = old;
+    u32 best_w = kNone;
+    std::vector<Tet> nt;
+    for (u32 w : nbrs) {
+      nt.clear();
+      double q = INFINITY;
+      for (u32 t : tets) {
+        Tet x = T_[t];
+        if (x[0] == w || x[1] == w || x[2] == w || x[3] == w) continue;
+        for (u32& y : x)
+          if (y == v) y = w;
+        q = std::min(q, quality_of(x));
+        if (!(q > best_q)) break;
+        nt.push_back(x);
+      }
+      if (!(q > best_q)) continue;
+      bool ok = true;
+      for (const Tet& x : nt) ok = ok && positive(x);
+      if (ok && faces_match(tets, nt)) best_q = q, best_w = w;
+    }
+    if (best_w == kNone) return false;
+    nt.clear();
+    for (u32 t : tets) {
+      Tet x = T_[t];
+      if (x[0] == best_w || x[1] == best_w || x[2] == best_w || x[3] == best_w) continue;
+      for (u32& y : x)
+        if (y == v) y = best_w;
+      nt.push_back(x);
+    }
+    std::vector<int> regions;
+    for (u32 t : tets) {
+      const Tet& x = T_[t];
+      if (x[0] != best_w && x[1] != best_w && x[2] != best_w && x[3] != best_w) regions.push_back(region_[t]);
+    }
+    for (u32 t : tets) kill(t);
+    for (std::size_t i = 0; i < nt.size(); ++i) add(nt[i], regions[i]);
+    return true;
+  }
+  /// Whether replacing the tets `gone` by `made` leaves every face on two tets but the
+  /// boundary's, which stay on one.
+  bool faces_match(const std::vector<u32>& gone, const std::vector<Tet>& made) const {
+    std::unordered_map<FaceKey, int, FaceKeyHash> count;  // tets on the face after the change
+    auto outside = [&](const FaceKey& k) {
+      const auto it = faces_.find(k);
+      if (it == faces_.end()) return 0;
+      int n = 0;
+      for (u32 t : it->second)
+        if (t != kNone && std::find(gone.begin(), gone.end(), t) == gone.end()) ++n;
+      return n;
+    };
+    for (const Tet& x : made)
+      for (int i = 0; i < 4; ++i) {
+        const FaceKey k = key(x, i);
+        const auto [it, fresh] = count.try_emplace(k, 0);
+        if (fresh) it->second = outside(k);
+        ++it->second;
+      }
+    for (const auto& [k, n] : count)
+      if (n > 2 || (n == 1 && !boundary_face(k))) return false;
+    // The boundary faces of the tets that go must be faces of the ones made.
+    for (u32 t : gone)
+      for (int i = 0; i < 4; ++i) {
+        const FaceKey k = key(T_[t], i);
+        if (boundary_face(k) && !count.count(k)) return false;
+      }
+    return true;
+  }
+  bool boundary_face(const FaceKey& k) const { return boundary_.count(k) > 0; }
+
+  /// Vertex insertion: the tets of t's neighbourhood (t and the tets across its inner faces,
+  /// then one layer more) replaced by the cones from a new point to the neighbourhood's
+  /// boundary, the point placed where the worst of them is best.
+  bool insert_point(u32 t) {
+    std::vector<u32> C{t};
+    for (int layer = 0; layer < 2; ++layer) {
+      const std::size_t n = C.size();
+      for (std::size_t k = 0; k < n; ++k)
+        for (int i = 0; i < 4; ++i) {
+          const u32 u = across(C[k], i);
+          if (u != kNone && region_[u] == region_[t] && std::find(C.begin(), C.end(), u) == C.end())
+            C.push_back(u);
+        }
+      if (try_insert(C)) return true;
+    }
+    return false;
+  }
+  u32 across(u32 t, int i) const {
+    const auto& s = faces_.find(key(T_[t], i))->second;
+    return s[0] == t ? s[1] : s[0];
+  }
+  bool try_insert(const std::vector<u32>& C) {
+    std::vector<std::array<u32, 3>> opp;  // the cavity's faces: (f0, f1, f2, p) positive inside
+    double old = INFINITY;
+    Point3 c{0, 0, 0};
+    for (u32 t : C) {
+      old = std::min(old, q_[t]);
+      const Tet& x = T_[t];
+      for (int i = 0; i < 4; ++i) {
+        const u32 u = across(t, i);
+        if (u != kNone && std::find(C.begin(), C.end(), u) != C.end()) continue;
+        const auto& l = kTetFaces[i];
+        opp.push_back({x[l[0]], x[l[2]], x[l[1]]});
+      }
+      for (u32 v : x) c = {c.x + P_[v].x, c.y + P_[v].y, c.z + P_[v].z};
+    }
+    const double w = 1.0 / (4.0 * C.size());
+    c = {c.x * w, c.y * w, c.z * w};
+    double step = INFINITY;
+    for (const auto& f : opp)
+      for (u32 v : f) step = std::min(step, dist(P_[v], c));
+    Point3 x;
+    const double wx = search(opp, c, step * 0.5, x);
+    if (!(wx > old)) return false;
+    for (const auto& f : opp)
+      if (orient3d(P_[f[0]], P_[f[1]], P_[f[2]], x) != Sign::Positive) return false;
+    const u32 p = static_cast<u32>(P_.size());
+    P_.push_back(x);
+    vt_.emplace_back();
+    fixed_.push_back(0);
+    const int r = region_[C[0]];
+    for (u32 t : C) kill(t);
+    for (const auto& f : opp) add({f[0], f[1], f[2], p}, r);
+    return true;
+  }
+
+  /// The 2-3 flip of face i of tet t: the face's two tets replaced by three around the edge
+  /// joining their apexes, when that edge crosses the face's interior.
+  bool flip23(u32 t, int i) {
+    const Tet x = T_[t];
+    const auto& l = kTetFaces[i];
+    const u32 a = x[l[0]], b = x[l[1]], c = x[l[2]], d = x[i];
+    const auto it = faces_.find(face_key({a, b, c}));
+    const u32 u = it->second[0] == t ? it->second[1] : it->second[0];
+    if (u == kNone || region_[u] != region_[t]) return false;
+    u32 e = kNone;
+    for (u32 w : T_[u])
+      if (w != a && w != b && w != c) e = w;
+    const double old = std::min(q_[t], q_[u]);
+    std::array<Tet, 3> nt{{{a, b, d, e}, {b, c, d, e}, {c, a, d, e}}};
+    // de crosses abc's interior iff (x, y, d, e) has one sign for the three edges xy of abc.
+    Sign s0 = Sign::Zero;
+    double worst = INFINITY;
+    for (auto& n : nt) {
+      const Sign s = orient3d(P_[n[0]], P_[n[1]], P_[n[2]], P_[n[3]]);
+      if (s == Sign::Zero || (s0 != Sign::Zero && s != s0)) return false;
+      s0 = s;
+      if (s == Sign::Negative) std::swap(n[0], n[1]);
+      worst = std::min(worst, quality_of(n));
+      if (!(worst > old)) return false;
+    }
+    if (has_face(d, e, a) || has_face(d, e, b) || has_face(d, e, c)) return false;
+    const int r = region_[t];
+    kill(t);
+    kill(u);
+    for (const auto& n : nt) add(n, r);
+    return true;
+  }
+
+  /// Edge removal: the n tets around inner edge ab (3 <= n <= kMaxRing) replaced by 2n - 4, two on
+  /// each triangle of the ring's best triangulation (the worst new tet maximised).
+  bool remove_edge(u32 a, u32 b, ImproveStats& st) {
+    std::array<u32, kMaxRing> around{}, xs{}, ys{};
+    std::size_t n = 0;
+    for (u32 t : star(a)) {
+      const Tet& x = T_[t];
+      if (x[0] != b && x[1] != b && x[2] != b && x[3] != b) continue;
+      if (n == kMaxRing) return false;
+      // (a, b, p, q) as an even permutation of the tet: then it has the tet's orientation.
+      int pa = 0, pb = 0;
+      while (x[pa] != a) ++pa;
+      while (x[pb] != b) ++pb;
+      std::array<int, 4> perm{pa, pb, -1, -1};
+      int k = 2;
+      for (int i = 0; i < 4; ++i)
+        if (i != pa && i != pb) perm[k++] = i;
+      int inversions = 0;
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j) inversions += perm[i] > perm[j];
+      u32 p = x[perm[2]], q = x[perm[3]];
+      if (inversions % 2) std::swap(p, q);
+      around[n] = t, xs[n] = p, ys[n] = q;
+      ++n;
+    }
+    if (n < 3) return false;
+    // The ring r[0..n-1]: tet (a, b, r[i], r[i+1]) for each i, closed.
+    std::array<u32, kMaxRing> r{};
+    r[0] = xs[0];
+    for (std::size_t i = 0; i < n; ++i) {
+      std::size_t j = 0;
+      while (j < n && xs[j] != r[i]) ++j;
+      if (j == n) return false;  // an open ring: ab is on the boundary
+      if (i + 1 < n) r[i + 1] = ys[j];
+      else if (ys[j] != r[0]) return false;
+    }
+    for (std::size_t i = 1; i < n; ++i)
+      if (std::find(r.begin(), r.begin() + i, r[i]) != r.begin() + i) return false;
+    double old = INFINITY;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (region_[around[i]] != region_[around[0]]) return false;
+      old = std::min(old, q_[around[i]]);
+    }
+    // Q[i][j][k]: the worse of the tets (r_i, r_k, r_j, a) and (r_i, r_j, r_k, b), i < j < k,
+    // or kWorst when either is not positive.
+    double Q[kMaxRing][kMaxRing][kMaxRing];
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j)
+        for (std::size_t k = j + 1; k < n; ++k) {
+          const Tet ta{r[i], r[k], r[j], a}, tb{r[i], r[j], r[k], b};
+          const double q = std::min(quality_of(ta), quality_of(tb));
+          Q[i][j][k] = q > old && positive(ta) && positive(tb) ? q : kWorst;
+        }
+    // best[i][j]: the best worst tet over triangulations of the sub-polygon r_i..r_j.
+    double best[kMaxRing][kMaxRing];
+    int split[kMaxRing][kMaxRing];
+    for (std::size_t len = 1; len < n; ++len)
+      for (std::size_t i = 0; i + len < n; ++i) {
+        const std::size_t j = i + len;
+        if (len == 1) {
+          best[i][j] = INFINITY;
+          continue;
+        }
+        best[i][j] = kWorst;
+        split[i][j] = -1;
+        for (std::size_t k = i + 1; k < j; ++k) {
+          const double q = std::min({best[i][k], best[k][j], Q[i][k][j]});
+          if (q > best[i][j]) best[i][j] = q, split[i][j] = static_cast<int>(k);
+        }
+      }
+    if (!(best[0][n - 1] > old)) return false;
+    std::vector<std::array<std::size_t, 3>> tri;
+    std::vector<std::pair<std::size_t, std::size_t>> todo{{0, n - 1}};
+    while (!todo.empty()) {
+      const auto [i, j] = todo.back();
+      todo.pop_back();
+      if (j - i < 2) continue;
+      const std::size_t k = static_cast<std::size_t>(split[i][j]);
+      tri.push_back({i, k, j});
+      todo.push_back({i, k});
+      todo.push_back({k, j});
+    }
+    // The new inner faces must be new: the triangles, and the diagonals' faces with a and b.
+    for (const auto& t : tri) {
+      if (has_face(r[t[0]], r[t[1]], r[t[2]])) return false;
+      for (int e = 0; e < 3; ++e) {
+        const std::size_t p = t[e], q = t[(e + 1) % 3];
+        const bool diagonal = !(q == p + 1 || (p == 0 && q == n - 1) || (q == 0 && p == n - 1));
+        if (diagonal && (has_face(a, r[p], r[q]) || has_face(b, r[p], r[q]))) return false;
+      }
+    }
+    const int region = region_[around[0]];
+    for (std::size_t i = 0; i < n; ++i) kill(around[i]);
+    for (const auto& t : tri) {
+      add({r[t[0]], r[t[2]], r[t[1]], a}, region);
+      add({r[t[0]], r[t[1]], r[t[2]], b}, region);
+    }
+    ++st.edge_removals;
+    if (n == 3) ++st.flips32;
+    return true;
+  }
+
+  static double dist(const Point3& a, const Point3& b) {
+    return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
+  }
+
+  /// A pattern search along the axes from x0 (first step `step`) for the point y where the
+  /// worst tet (f, y) over the faces f is best; returns that worst quality, y in out.
+  double search(const std::vector<std::array<u32, 3>>& opp, const Point3& x0, double step,
+                Point3& out) const {
+    std::size_t first = 0;  // the face that was worst last time, tried first
+    auto worst = [&](const Point3& y, double floor) {
+      double q = INFINITY;
+      for (std::size_t k = 0; k < opp.size(); ++k) {
+        const std::size_t i = k == 0 ? first : (k == first ? 0 : k);
+        const auto& f = opp[i];
+        q = std::min(q, quality(P_[f[0]], P_[f[1]], P_[f[2]], y));
+        if (q <= floor) {
+          first = i;
+          break;
+        }
+      }
+      return q;
+    };
+    Point3 x = x0;
+    double wx = worst(x, -INFINITY);
+    const double stop = step * 1e-3;
+    std::vector<Point3> dirs{{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    std::vector<Point3> grads;
+    for (int it = 0; it < 100 && step > stop; ++it) {
+      // Where two or more tets are the worst, no axis need lead uphill: add the directions
+      // of the worst tets' quality gradients (by differences) and of their sum.
+      dirs.resize(6);
+      grads.clear();
+      const double h = step * 1e-3;
+      Point3 sum{0, 0, 0};
+      for (const auto& f : opp) {
+        const Point3 &a = P_[f[0]], &b = P_[f[1]], &c = P_[f[2]];
+        const double q = quality(a, b, c, x);
+        if (q > wx + 1e-3 * std::fabs(wx) + 1e-300) continue;
+        Point3 g{(quality(a, b, c, {x.x + h, x.y, x.z}) - q) / h,
+                 (quality(a, b, c, {x.x, x.y + h, x.z}) - q) / h,
+                 (quality(a, b, c, {x.x, x.y, x.z + h}) - q) / h};
+        const double l = std::sqrt(g.x * g.x + g.y * g.y + g.z * g.z);
+        if (!(l > 0) || grads.size() == 8) continue;
+        g = {g.x / l, g.y / l, g.z / l};
+        grads.push_back(g);
+        sum = {sum.x + g.x, sum.y + g.y, sum.z + g.z};
+      }
+      if (grads.size() > 1) {
+        for (const Point3& g : grads) dirs.push_back(g);
+        const double l = std::sqrt(sum.x * sum.x + sum.y * sum.y + sum.z * sum.z);
+        if (l > 0) dirs.push_back({sum.x / l, sum.y / l, sum.z / l});
+        for (std::size_t i = 0; i < grads.size(); ++i)
+          for (std::size_t j = i + 1; j < grads.size(); ++j) {
+            const Point3 m{grads[i].x + grads[j].x, grads[i].y + grads[j].y, grads[i].z + grads[j].z};
+            const double lm = std::sqrt(m.x * m.x + m.y * m.y + m.z * m.z);
+            if (lm > 0) dirs.push_back({m.x / lm, m.y / lm, m.z / lm});
+          }
+      } else if (grads.size() == 1) {
+        dirs.push_back(grads[0]);
+      }
+      Point3 best = x;
+      double wb = wx;
+      for (const Point3& d : dirs) {
+        const Point3 y{x.x + step * d.x, x.y + step * d.y, x.z + step * d.z};
+        const double wy = worst(y, wb);
+        if (wy > wb) wb = wy, best = y;
+      }
+      if (wb > wx) x = best, wx = wb;
+      else step *= 0.5;
+    }
+    out = x;
+    return wx;
+  }
+
+  /// Moves inner vertex v to where the worst tet on it is best (a pattern search along the
+  /// axes from where it is), when that beats the worst now and every tet stays positive.
+  bool smooth(u32 v) {
+    const std::vector<u32> tets = star(v);
+    std::vector<std::array<u32, 3>> opp;  // tet (f0, f1, f2, v) has the tet's orientation
+    double old = INFINITY, step = INFINITY;
+    for (u32 t : tets) {
+      const Tet& x = T_[t];
+      int k = 0;
+      while (x[k] != v) ++k;
+      const auto& l = kTetFaces[k];
+      opp.push_back({x[l[0]], x[l[2]], x[l[1]]});
+      old = std::min(old, q_[t]);
+      for (u32 w : x)
+        if (w != v) step = std::min(step, dist(P_[w], P_[v]));
+    }
+    Point3 x;
+    const double wx = search(opp, P_[v], step * 0.25, x);
+    if (!(wx > old)) return false;
+    for (const auto& f : opp)
+      if (orient3d(P_[f[0]], P_[f[1]], P_[f[2]], x) != Sign::Positive) return false;
+    P_[v] = x;
+    for (u32 t : tets) q_[t] = quality_of(T_[t]);
+    return true;
+  }
+
+  TetMesh& m_;
+  const ImproveOptions& o_;
+  std::vector<Point3>& P_;
+  std::vector<Tet> T_;
+  std::vector<int> region_;
+  std::vector<std::uint8_t> alive_;
+  std::vector<double> q_;
+  std::unordered_map<FaceKey, std::array<u32, 2>, FaceKeyHash> faces_;  // a face's one or two tets
+  std::vector<std::vector<u32>> vt_;    // per vertex: its tets (dead ones dropped lazily)
+  std::vector<std::uint8_t> fixed_;     // per vertex: on the boundary
+  std::unordered_set<FaceKey, FaceKeyHash> boundary_;  // the faces on one tet, as at the start
+};
+
+}  // namespace
+
+ImproveStats improve_mesh(TetMesh& m, const ImproveOptions& options) {
+  if (m.tets.empty()) return {};
+  return Improver(m, options).run();
+}
+
+}  // namespace tetfront

@@ -1,0 +1,154 @@
+// Sliver removal (improve.hpp): the flips pick the better of two triangulations of the same
+// polyhedron, smoothing moves an inner point off a face it nearly lies on, and on the Delaunay
+// method's meshes of prisms with needle caps every result still passes the certificate against
+// the input, its q_min never lower, the same twice.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "support/meshes.hpp"
+#include "tetfront/improve/improve.hpp"
+#include "tetfront/kernel/measures.hpp"
+#include "tetfront/mesh/certificate.hpp"
+#include "tetfront/surface/builtin.hpp"
+#include "tetfront/volume/delaunay_mesh.hpp"
+
+namespace tetfront {
+namespace {
+
+TetMesh tets_on(const std::vector<Point3>& p, const std::vector<std::array<int, 4>>& t) {
+  TetMesh m;
+  m.points = p;
+  for (const auto& x : t) {
+    m.tets.push_back({VertexId(x[0]), VertexId(x[1]), VertexId(x[2]), VertexId(x[3])});
+    m.region.push_back(1);
+  }
+  return m;
+}
+
+double q_min(const TetMesh& m) {
+  double q = INFINITY;
+  for (const auto& t : m.tets) q = std::min(q, quality(m.point(t[0]), m.point(t[1]), m.point(t[2]), m.point(t[3])));
+  return q;
+}
+
+/// A bipyramid: apexes a (0) and b (1) on the z axis at +-h, a triangle c d e (2, 3, 4) of
+/// radius 1 around it. Three tets around ab, or two on cde.
+struct Bipyramid {
+  std::vector<Point3> p;
+  explicit Bipyramid(double h) {
+    p = {{0, 0, h}, {0, 0, -h}};
+    for (int k = 0; k < 3; ++k) p.push_back({std::cos(2.0944 * k), std::sin(2.0944 * k), 0.01 * k});
+  }
+  // Oriented by the exact sign, so that the test does not depend on the kernel's convention.
+  TetMesh three() const { return oriented({{0, 1, 2, 3}, {0, 1, 3, 4}, {0, 1, 4, 2}}); }
+  TetMesh two() const { return oriented({{2, 3, 4, 0}, {2, 3, 4, 1}}); }
+  TetMesh oriented(std::vector<std::array<int, 4>> t) const {
+    for (auto& x : t)
+      if (orient3d(p[x[0]], p[x[1]], p[x[2]], p[x[3]]) == Sign::Negative) std::swap(x[0], x[1]);
+    return tets_on(p, t);
+  }
+};
+
+TEST(Improve, FlipsToTheBetterTriangulationOfABipyramid) {
+  ImproveOptions o;
+  o.target = 1.0;  // every tet is worked on
+  o.smooth = o.insert = o.collapse = false;
+  for (double h : {0.05, 0.3, 2.0, 6.0}) {
+    const Bipyramid b(h);
+    const double q3 = q_min(b.three()), q2 = q_min(b.two());
+    for (const TetMesh& start : {b.three(), b.two()}) {
+      TetMesh m = start;
+      const double before = q_min(m);
+      const ImproveStats st = improve_mesh(m, o);
+      EXPECT_NEAR(q_min(m), std::max(q3, q2), 1e-15) << "h " << h;
+      EXPECT_EQ(m.tets.size(), q3 > q2 ? 3u : 2u) << "h " << h;
+      EXPECT_EQ(st.flips32 + st.flips23, before < std::max(q3, q2) ? 1u : 0u) << "h " << h;
+      EXPECT_DOUBLE_EQ(st.q_before, before);
+      const Certificate c = certify(m, boundary_of(start));
+      EXPECT_TRUE(c.valid) << "h " << h << ": " << (c.problems.empty() ? "" : c.problems.front());
+    }
+  }
+}
+
+TEST(Improve, SmoothingMovesAnInnerPointOffTheFaceItNearlyLiesOn) {
+  const TriangleSoup box = make_box(1);
+  TetMesh m;
+  m.points = box.points;
+  m.points.push_back({0.5, 0.45, 1e-6});  // just above the bottom face
+  const VertexId v(m.points.size() - 1);
+  for (const Triangle& t : box.triangles) {  // outward triangles: (t, v) is positive
+    m.tets.push_back({t.v[0], t.v[2], t.v[1], v});
+    m.region.push_back(1);
+  }
+  ASSERT_TRUE(certify(m, box).valid);
+  ImproveOptions o;
+  o.flips = o.insert = o.collapse = false;
+  const ImproveStats st = improve_mesh(m, o);
+  EXPECT_LT(st.q_before, 1e-4);
+  EXPECT_GT(st.q_after, 0.2);  // the centre gives 0.43
+  EXPECT_GE(st.smoothed, 1u);
+  EXPECT_DOUBLE_EQ(q_min(m), st.q_after);
+  const Certificate c = certify(m, box);
+  EXPECT_TRUE(c.valid) << (c.problems.empty() ? "" : c.problems.front());
+  for (std::size_t i = 0; i + 1 < m.points.size(); ++i) EXPECT_EQ(m.points[i], box.points[i]);
+}
+
+TEST(Improve, CollapseRemovesAnInnerPointThatOnlyMakesSlivers) {
+  const TriangleSoup box = make_box(1);
+  TetMesh m;
+  m.points = box.points;
+  m.points.push_back({0.5, 0.45, 1e-6});
+  const VertexId v(m.points.size() - 1);
+  for (const Triangle& t : box.triangles) {
+    m.tets.push_back({t.v[0], t.v[2], t.v[1], v});
+    m.region.push_back(1);
+  }
+  ImproveOptions o;
+  o.flips = o.smooth = o.insert = false;
+  const ImproveStats st = improve_mesh(m, o);
+  EXPECT_EQ(st.collapsed, 1u);
+  EXPECT_GT(st.q_after, 0.1);  // a fan from a corner of the cube
+  for (const auto& t : m.tets)
+    for (VertexId x : t) EXPECT_NE(x, v);
+  const Certificate c = certify(m, box);
+  EXPECT_TRUE(c.valid) << (c.problems.empty() ? "" : c.problems.front());
+}
+
+TEST(Improve, DelaunayMeshesOfNeedlePrismsStayCertifiedAndGetNoWorse) {
+  DelaunayMeshOptions raw;
+  raw.improve_quality = 0;
+  int better = 0;
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    const TriangleSoup s = test::random_fan_prism(24, 0.4, seed);
+    VolumeResult r = mesh_delaunay(s, raw);
+    if (!r.surface_kept) continue;  // the split results are certified elsewhere
+    ImproveOptions o;
+    o.target = 0.1;
+    TetMesh a = r.mesh, b = r.mesh;
+    const ImproveStats st = improve_mesh(a, o);
+    improve_mesh(b, o);
+    EXPECT_EQ(a.tets, b.tets) << "seed " << seed;
+    EXPECT_EQ(a.points, b.points) << "seed " << seed;
+    const Certificate c = certify(a, s);
+    EXPECT_TRUE(c.valid) << "seed " << seed << ": " << (c.problems.empty() ? "" : c.problems.front());
+    EXPECT_GE(st.q_after, st.q_before) << "seed " << seed;
+    EXPECT_DOUBLE_EQ(st.q_after, q_min(a)) << "seed " << seed;
+    better += st.q_after > st.q_before;
+  }
+  EXPECT_GE(better, 4);
+}
+
+TEST(Improve, TheDelaunayMethodReportsItsQualityBeforeAndAfter) {
+  const TriangleSoup s = test::random_fan_prism(24, 0.4, 3);
+  const VolumeResult r = mesh_delaunay(s);
+  ASSERT_TRUE(r.surface_kept);
+  EXPECT_TRUE(certify(r.mesh, s).valid);
+  ASSERT_TRUE(r.stats.count("q_min_before_improve"));
+  EXPECT_GE(quality_report(r.mesh).q_min, r.stats.at("q_min_before_improve"));
+}
+
+}  // namespace
+}  // namespace tetfront
