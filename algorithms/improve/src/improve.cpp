@@ -1,4 +1,5 @@
 #include "tetfront/improve/improve.hpp"
+#include "tetfront/improve/pattern_search.hpp"
 
 #include <algorithm>
 #include <array>
@@ -29,6 +30,7 @@ class Improver {
  public:
   Improver(TetMesh& m, const ImproveOptions& o) : m_(m), o_(o), P_(m.points) {
     vt_.resize(P_.size());
+    stamp_.assign(P_.size(), 0);
     for (std::size_t t = 0; t < m.tets.size(); ++t) {
       const auto& x = m.tets[t];
       add({x[0].value, x[1].value, x[2].value, x[3].value}, m.region.empty() ? 0 : m.region[t]);
@@ -50,9 +52,23 @@ class Improver {
       for (u32 t = 0; t < T_.size(); ++t)
         if (alive_[t] && q_[t] < o_.target) bad.push_back({q_[t], t});
       std::sort(bad.begin(), bad.end());
+      if (pass == 0) st.bad_before = bad.size();
       std::size_t changed = 0;
-      for (const auto& [q, t] : bad)
-        if (alive_[t] && q_[t] < o_.target && improve(t, st)) ++changed;
+      for (const auto& [q, t] : bad) {
+        if (!alive_[t] || !(q_[t] < o_.target)) continue;
+        // A tet tried before, with nothing on its vertices changed since, fails again.
+        const Tet& x = T_[t];
+        if (tried_[t] && std::max({stamp_[x[0]], stamp_[x[1]], stamp_[x[2]], stamp_[x[3]]}) < tried_[t])
+          continue;
+        ++epoch_;
+        ++st.attempts;
+        if (improve(t, st)) {
+          ++changed;
+          ++epoch_;
+        } else {
+          tried_[t] = epoch_;
+        }
+      }
       st.passes = pass + 1;
       if (changed == 0) break;
     }
@@ -87,6 +103,9 @@ class Improver {
   u32 add(const Tet& t, int region) {
     const u32 id = static_cast<u32>(T_.size());
     T_.push_back(t);
+    tried_.push_back(0);
+    insert_tried_.push_back(0);
+    for (u32 v : t) stamp_[v] = epoch_;
     region_.push_back(region);
     alive_.push_back(1);
     q_.push_back(quality_of(t));
@@ -103,6 +122,7 @@ class Improver {
   }
   void kill(u32 id) {
     alive_[id] = 0;
+    for (u32 v : T_[id]) stamp_[v] = epoch_;
     for (int i = 0; i < 4; ++i) {
       const auto it = faces_.find(key(T_[id], i));
       auto& s = it->second;
@@ -143,7 +163,8 @@ class Improver {
           ++st.collapsed;
           return true;
         }
-    if (o_.insert && insert_point(t)) {
+    // Insertion is tried once per tet: it rarely succeeds and costs two searches.
+    if (o_.insert && !insert_tried_[t] && (insert_tried_[t] = 1, insert_point(t))) {
       ++st.inserted;
       return true;
     }
@@ -283,6 +304,7 @@ class Improver {
     P_.push_back(x);
     vt_.emplace_back();
     fixed_.push_back(0);
+    stamp_.push_back(epoch_);
     const int r = region_[C[0]];
     for (u32 t : C) kill(t);
     for (const auto& f : opp) add({f[0], f[1], f[2], p}, r);
@@ -431,14 +453,30 @@ class Improver {
   /// A pattern search along the axes from x0 (first step `step`) for the point y where the
   /// worst tet (f, y) over the faces f is best; returns that worst quality, y in out.
   double search(const std::vector<std::array<u32, 3>>& opp, const Point3& x0, double step,
-                Point3& out) const {
+                Point3& out) {
+    // Per face: a corner, the normal (b - a) x (c - a) and the cubes of its edges, so that the
+    // quality of (a, b, c, y), 36 sqrt 2 V / sum l^3, takes three lengths instead of six.
+    faces_data_.clear();
+    for (const auto& f : opp) {
+      const Point3 &a = P_[f[0]], &b = P_[f[1]], &c = P_[f[2]];
+      const Point3 u{b.x - a.x, b.y - a.y, b.z - a.z}, v{c.x - a.x, c.y - a.y, c.z - a.z};
+      const double lab = dist(a, b), lbc = dist(b, c), lca = dist(c, a);
+      faces_data_.push_back({a, b, c,
+                             {u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x},
+                             lab * lab * lab + lbc * lbc * lbc + lca * lca * lca});
+    }
+    auto q_of = [](const FaceData& f, const Point3& y) {
+      const double la = dist(f.a, y), lb = dist(f.b, y), lc = dist(f.c, y);
+      const double sum = f.cubes + la * la * la + lb * lb * lb + lc * lc * lc;
+      const double six_v = f.n.x * (y.x - f.a.x) + f.n.y * (y.y - f.a.y) + f.n.z * (y.z - f.a.z);
+      return sum > 0 ? 6.0 * std::sqrt(2.0) * six_v / sum : 0.0;
+    };
     std::size_t first = 0;  // the face that was worst last time, tried first
     auto worst = [&](const Point3& y, double floor) {
       double q = INFINITY;
-      for (std::size_t k = 0; k < opp.size(); ++k) {
+      for (std::size_t k = 0; k < faces_data_.size(); ++k) {
         const std::size_t i = k == 0 ? first : (k == first ? 0 : k);
-        const auto& f = opp[i];
-        q = std::min(q, quality(P_[f[0]], P_[f[1]], P_[f[2]], y));
+        q = std::min(q, q_of(faces_data_[i], y));
         if (q <= floor) {
           first = i;
           break;
@@ -446,56 +484,43 @@ class Improver {
       }
       return q;
     };
-    Point3 x = x0;
-    double wx = worst(x, -INFINITY);
-    const double stop = step * 1e-3;
-    std::vector<Point3> dirs{{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    double wx = worst(x0, -INFINITY);
     std::vector<Point3> grads;
-    for (int it = 0; it < 100 && step > stop; ++it) {
-      // Where two or more tets are the worst, no axis need lead uphill: add the directions
-      // of the worst tets' quality gradients (by differences) and of their sum.
-      dirs.resize(6);
+    // Where two or more tets are the worst, no axis need lead uphill: add the directions of the
+    // worst tets' quality gradients (by differences), of their sum and of their pairs' sums.
+    auto more = [&](const Point3& x, double wx, double step, std::vector<Point3>& dirs) {
       grads.clear();
       const double h = step * 1e-3;
       Point3 sum{0, 0, 0};
-      for (const auto& f : opp) {
-        const Point3 &a = P_[f[0]], &b = P_[f[1]], &c = P_[f[2]];
-        const double q = quality(a, b, c, x);
+      for (const FaceData& f : faces_data_) {
+        const double q = q_of(f, x);
         if (q > wx + 1e-3 * std::fabs(wx) + 1e-300) continue;
-        Point3 g{(quality(a, b, c, {x.x + h, x.y, x.z}) - q) / h,
-                 (quality(a, b, c, {x.x, x.y + h, x.z}) - q) / h,
-                 (quality(a, b, c, {x.x, x.y, x.z + h}) - q) / h};
+        Point3 g{(q_of(f, {x.x + h, x.y, x.z}) - q) / h, (q_of(f, {x.x, x.y + h, x.z}) - q) / h,
+                 (q_of(f, {x.x, x.y, x.z + h}) - q) / h};
         const double l = std::sqrt(g.x * g.x + g.y * g.y + g.z * g.z);
         if (!(l > 0) || grads.size() == 8) continue;
         g = {g.x / l, g.y / l, g.z / l};
         grads.push_back(g);
         sum = {sum.x + g.x, sum.y + g.y, sum.z + g.z};
       }
-      if (grads.size() > 1) {
-        for (const Point3& g : grads) dirs.push_back(g);
-        const double l = std::sqrt(sum.x * sum.x + sum.y * sum.y + sum.z * sum.z);
-        if (l > 0) dirs.push_back({sum.x / l, sum.y / l, sum.z / l});
-        for (std::size_t i = 0; i < grads.size(); ++i)
-          for (std::size_t j = i + 1; j < grads.size(); ++j) {
-            const Point3 m{grads[i].x + grads[j].x, grads[i].y + grads[j].y, grads[i].z + grads[j].z};
-            const double lm = std::sqrt(m.x * m.x + m.y * m.y + m.z * m.z);
-            if (lm > 0) dirs.push_back({m.x / lm, m.y / lm, m.z / lm});
-          }
-      } else if (grads.size() == 1) {
-        dirs.push_back(grads[0]);
-      }
-      Point3 best = x;
-      double wb = wx;
-      for (const Point3& d : dirs) {
-        const Point3 y{x.x + step * d.x, x.y + step * d.y, x.z + step * d.z};
-        const double wy = worst(y, wb);
-        if (wy > wb) wb = wy, best = y;
-      }
-      if (wb > wx) x = best, wx = wb;
-      else step *= 0.5;
-    }
+      if (grads.size() == 1) dirs.push_back(grads[0]);
+      if (grads.size() < 2) return;
+      for (const Point3& g : grads) dirs.push_back(g);
+      const double l = std::sqrt(sum.x * sum.x + sum.y * sum.y + sum.z * sum.z);
+      if (l > 0) dirs.push_back({sum.x / l, sum.y / l, sum.z / l});
+      for (std::size_t i = 0; i < grads.size(); ++i)
+        for (std::size_t j = i + 1; j < grads.size(); ++j) {
+          const Point3 m{grads[i].x + grads[j].x, grads[i].y + grads[j].y, grads[i].z + grads[j].z};
+          const double lm = std::sqrt(m.x * m.x + m.y * m.y + m.z * m.z);
+          if (lm > 0) dirs.push_back({m.x / lm, m.y / lm, m.z / lm});
+        }
+    };
+    const Point3 x = pattern_search(x0, wx, step, step * 1e-3, 100, worst, more);
     out = x;
-    return wx;
+    // The worst at x by quality() itself, which the caller compares with the tets' q_T.
+    double q = INFINITY;
+    for (const auto& f : opp) q = std::min(q, quality(P_[f[0]], P_[f[1]], P_[f[2]], x));
+    return q;
   }
 
   /// Moves inner vertex v to where the worst tet on it is best (a pattern search along the
@@ -520,7 +545,11 @@ class Improver {
     for (const auto& f : opp)
       if (orient3d(P_[f[0]], P_[f[1]], P_[f[2]], x) != Sign::Positive) return false;
     P_[v] = x;
-    for (u32 t : tets) q_[t] = quality_of(T_[t]);
+    ++epoch_;
+    for (u32 t : tets) {
+      q_[t] = quality_of(T_[t]);
+      for (u32 w : T_[t]) stamp_[w] = epoch_;
+    }
     return true;
   }
 
@@ -534,6 +563,17 @@ class Improver {
   std::unordered_map<FaceKey, std::array<u32, 2>, FaceKeyHash> faces_;  // a face's one or two tets
   std::vector<std::vector<u32>> vt_;    // per vertex: its tets (dead ones dropped lazily)
   std::vector<std::uint8_t> fixed_;     // per vertex: on the boundary
+  struct FaceData {
+    Point3 a, b, c, n;
+    double cubes;
+  };
+  std::vector<FaceData> faces_data_;  // search()'s scratch
+  // Change stamps: epoch_ counts attempts and changes; stamp_ per vertex, the epoch of the last
+  // change to a tet on it (made, removed, reshaped); tried_ per tet, the epoch of its last
+  // failed attempt (0: none).
+  std::uint64_t epoch_ = 1;
+  std::vector<std::uint64_t> stamp_, tried_;
+  std::vector<std::uint8_t> insert_tried_;  // per tet
   std::unordered_set<FaceKey, FaceKeyHash> boundary_;  // the faces on one tet, as at the start
 };
 
@@ -541,7 +581,8 @@ class Improver {
 
 ImproveStats improve_mesh(TetMesh& m, const ImproveOptions& options) {
   if (m.tets.empty()) return {};
-  return Improver(m, options).run();
+  const ImproveOptions& o = options;
+  return Improver(m, o).run();
 }
 
 }  // namespace tetfront

@@ -1,4 +1,5 @@
 #include "conformity.hpp"
+#include "tetfront/improve/pattern_search.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -724,19 +725,8 @@ class Conformity {
     for (const auto& f : opp)
       for (u32 y : f) step = std::min(step, dist(points_[y], x));
     step *= 0.25;
-    const double stop = step * 1e-4;
-    const Point3 dirs[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-    for (int it = 0; it < 200 && step > stop; ++it) {
-      Point3 best = x;
-      double wb = wx;
-      for (const Point3& d : dirs) {
-        const Point3 y{x.x + step * d.x, x.y + step * d.y, x.z + step * d.z};
-        const double wy = worst(y, wb);
-        if (wy > wb) wb = wy, best = y;
-      }
-      if (wb > wx) x = best, wx = wb;
-      else step *= 0.5;
-    }
+    x = pattern_search(x, wx, step, step * 1e-4, 200, worst,
+                       [](const Point3&, double, double, std::vector<Point3>&) {});
     if (!positive(x)) return false;
     out = x;
     return true;

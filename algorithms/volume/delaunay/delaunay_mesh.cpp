@@ -123,6 +123,8 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
   s["improve_inserted"] = double(imp.inserted);
   s["improve_collapsed"] = double(imp.collapsed);
   s["improve_passes"] = double(imp.passes);
+  s["improve_bad_before"] = double(imp.bad_before);
+  s["improve_attempts"] = double(imp.attempts);
   if (imp.passes) s["q_min_before_improve"] = imp.q_before;
   s["recovery_seconds"] = t_recover;
   s["seconds"] = seconds_since(t0);

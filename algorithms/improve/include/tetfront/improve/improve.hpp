@@ -26,7 +26,7 @@ namespace tetfront {
 
 struct ImproveOptions {
   double target = 0.05;  ///< tets of q_T below this are worked on
-  int max_passes = 8;    ///< passes over them (stops after one that changed nothing)
+  int max_passes = 24;   ///< passes over them (stops after one that changed nothing)
   bool flips = true;     ///< edge removal and 2-3 flips
   bool smooth = true;    ///< moving inner vertices
   bool collapse = true;  ///< inner vertices collapsed onto a neighbour
@@ -41,6 +41,8 @@ struct ImproveStats {
   std::size_t collapsed = 0;  ///< inner vertices removed by collapse
   std::size_t inserted = 0;   ///< new vertices
   int passes = 0;
+  std::size_t bad_before = 0;  ///< tets below the target at the start
+  std::size_t attempts = 0;    ///< tets worked on (over all passes)
   double q_before = 0, q_after = 0;  ///< q_min
 };
 

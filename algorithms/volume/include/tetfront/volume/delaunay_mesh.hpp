@@ -43,7 +43,7 @@ struct DelaunayMeshOptions {
   /// by moving the method's inner points (improve.hpp), the surface and every point on it kept
   /// (0: none, the paper's method).
   double improve_quality = 0.05;
-  int improve_passes = 8;  ///< passes of sliver removal
+  int improve_passes = 24;  ///< passes of sliver removal
   /// aft+delaunay: where the cavity the AFT left cannot be meshed with its surface kept, the
   /// cavity grown by one layer of the AFT's tets after another is tried, up to this many, and
   /// then the whole domain (the Delaunay method on the input alone).
