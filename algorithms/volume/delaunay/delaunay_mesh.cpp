@@ -70,7 +70,9 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
   const std::size_t left = conf.left;
   TetMesh& m = conf.mesh;
   ImproveStats imp;
-  if (options.improve_quality > 0) {
+  // Only a mesh that keeps the surface: the pipeline discards the others or, with
+  // split_surface, keeps one whose worst tets lie flat on the points left, which no flip mends.
+  if (options.improve_quality > 0 && left == 0) {
     ImproveOptions io;
     io.target = options.improve_quality;
     io.max_passes = options.improve_passes;
