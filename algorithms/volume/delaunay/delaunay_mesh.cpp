@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -28,6 +29,31 @@ using delaunay_detail::u32;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// The Delaunay method's last step, sliver removal (improve.hpp), on m; its counters into
+/// stats as improve_* and q_min_before_improve. (Run on the pipeline's merged mesh instead, so
+/// that the AFT's points around a cavity could move too, it gave q_min >= 1e-4 on as many of
+/// the 23 corpus models below it, 12, in more time: the cavities are meshed alone.)
+void remove_slivers(TetMesh& m, const DelaunayMeshOptions& options, std::map<std::string, double>& stats) {
+  if (!(options.improve_quality > 0)) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  ImproveOptions io;
+  io.target = options.improve_quality;
+  io.max_passes = options.improve_passes;
+  const ImproveStats imp = improve_mesh(m, io);
+  const std::string p = "improve_";
+  stats[p + "edge_removals"] = double(imp.edge_removals);
+  stats[p + "flips23"] = double(imp.flips23);
+  stats[p + "flips32"] = double(imp.flips32);
+  stats[p + "smoothed"] = double(imp.smoothed);
+  stats[p + "inserted"] = double(imp.inserted);
+  stats[p + "collapsed"] = double(imp.collapsed);
+  stats[p + "passes"] = double(imp.passes);
+  stats[p + "bad_before"] = double(imp.bad_before);
+  stats[p + "attempts"] = double(imp.attempts);
+  stats[p + "seconds"] = seconds_since(t0);
+  stats["q_min_before_improve"] = imp.q_before;
 }
 
 }  // namespace
@@ -69,15 +95,9 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
   Conformed conf = conform(rec, rec.inside_cells(), labels);
   const std::size_t left = conf.left;
   TetMesh& m = conf.mesh;
-  ImproveStats imp;
   // Only a mesh that keeps the surface: the pipeline discards the others or, with
   // split_surface, keeps one whose worst tets lie flat on the points left, which no flip mends.
-  if (options.improve_quality > 0 && left == 0) {
-    ImproveOptions io;
-    io.target = options.improve_quality;
-    io.max_passes = options.improve_passes;
-    imp = improve_mesh(m, io);
-  }
+  if (left == 0) remove_slivers(m, options, result.stats);
 
   // Back to the surface's numbering; the Steiner points the tets use after its points (points
   // collapsed or remeshed away are used by none).
@@ -118,16 +138,6 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
   s["conformity_failed_polygon"] = double(conf.failures.polygon);
   s["conformity_failed_position"] = double(conf.failures.position);
   s["conformity_failed_fit"] = double(conf.failures.fit);
-  s["improve_edge_removals"] = double(imp.edge_removals);
-  s["improve_flips23"] = double(imp.flips23);
-  s["improve_flips32"] = double(imp.flips32);
-  s["improve_smoothed"] = double(imp.smoothed);
-  s["improve_inserted"] = double(imp.inserted);
-  s["improve_collapsed"] = double(imp.collapsed);
-  s["improve_passes"] = double(imp.passes);
-  s["improve_bad_before"] = double(imp.bad_before);
-  s["improve_attempts"] = double(imp.attempts);
-  if (imp.passes) s["q_min_before_improve"] = imp.q_before;
   s["recovery_seconds"] = t_recover;
   s["seconds"] = seconds_since(t0);
   return result;
