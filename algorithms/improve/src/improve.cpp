@@ -186,10 +186,11 @@ class Improver {
     }
     std::sort(nbrs.begin(), nbrs.end());
     double best_q = old;
-    u32 best_w = kNone;
-    std::vector<Tet> nt;
+    std::vector<Tet> nt, best;  // the tets made by the collapse onto w, and by the best one
+    std::vector<int> regions, best_regions;
     for (u32 w : nbrs) {
       nt.clear();
+      regions.clear();
       double q = INFINITY;
       for (u32 t : tets) {
         Tet x = T_[t];
@@ -199,28 +200,16 @@ class Improver {
         q = std::min(q, quality_of(x));
         if (!(q > best_q)) break;
         nt.push_back(x);
+        regions.push_back(region_[t]);
       }
       if (!(q > best_q)) continue;
       bool ok = true;
       for (const Tet& x : nt) ok = ok && positive(x);
-      if (ok && faces_match(tets, nt)) best_q = q, best_w = w;
+      if (ok && faces_match(tets, nt)) best_q = q, best.swap(nt), best_regions.swap(regions);
     }
-    if (best_w == kNone) return false;
-    nt.clear();
-    for (u32 t : tets) {
-      Tet x = T_[t];
-      if (x[0] == best_w || x[1] == best_w || x[2] == best_w || x[3] == best_w) continue;
-      for (u32& y : x)
-        if (y == v) y = best_w;
-      nt.push_back(x);
-    }
-    std::vector<int> regions;
-    for (u32 t : tets) {
-      const Tet& x = T_[t];
-      if (x[0] != best_w && x[1] != best_w && x[2] != best_w && x[3] != best_w) regions.push_back(region_[t]);
-    }
+    if (!(best_q > old)) return false;
     for (u32 t : tets) kill(t);
-    for (std::size_t i = 0; i < nt.size(); ++i) add(nt[i], regions[i]);
+    for (std::size_t i = 0; i < best.size(); ++i) add(best[i], best_regions[i]);
     return true;
   }
   /// Whether replacing the tets `gone` by `made` leaves every face on two tets but the
@@ -581,8 +570,7 @@ class Improver {
 
 ImproveStats improve_mesh(TetMesh& m, const ImproveOptions& options) {
   if (m.tets.empty()) return {};
-  const ImproveOptions& o = options;
-  return Improver(m, o).run();
+  return Improver(m, options).run();
 }
 
 }  // namespace tetfront

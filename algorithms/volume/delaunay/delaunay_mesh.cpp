@@ -42,17 +42,16 @@ void remove_slivers(TetMesh& m, const DelaunayMeshOptions& options, std::map<std
   io.target = options.improve_quality;
   io.max_passes = options.improve_passes;
   const ImproveStats imp = improve_mesh(m, io);
-  const std::string p = "improve_";
-  stats[p + "edge_removals"] = double(imp.edge_removals);
-  stats[p + "flips23"] = double(imp.flips23);
-  stats[p + "flips32"] = double(imp.flips32);
-  stats[p + "smoothed"] = double(imp.smoothed);
-  stats[p + "inserted"] = double(imp.inserted);
-  stats[p + "collapsed"] = double(imp.collapsed);
-  stats[p + "passes"] = double(imp.passes);
-  stats[p + "bad_before"] = double(imp.bad_before);
-  stats[p + "attempts"] = double(imp.attempts);
-  stats[p + "seconds"] = seconds_since(t0);
+  stats["improve_edge_removals"] = double(imp.edge_removals);
+  stats["improve_flips23"] = double(imp.flips23);
+  stats["improve_flips32"] = double(imp.flips32);
+  stats["improve_smoothed"] = double(imp.smoothed);
+  stats["improve_inserted"] = double(imp.inserted);
+  stats["improve_collapsed"] = double(imp.collapsed);
+  stats["improve_passes"] = double(imp.passes);
+  stats["improve_bad_before"] = double(imp.bad_before);
+  stats["improve_attempts"] = double(imp.attempts);
+  stats["improve_seconds"] = seconds_since(t0);
   stats["q_min_before_improve"] = imp.q_before;
 }
 
