@@ -42,12 +42,16 @@ for j in stats_default.json stats_dt.json; do
     echo "FAIL: $j: \"seconds\" is not there exactly once"; failures=$((failures + 1)); fi
 done
 expect 0 "check the Delaunay mesh against its surface" -- "$tetfront" check "$work/cube_dt.mesh" --surface "$data/good/cube.off"
-# A surface no attempt keeps (needle fans): refused with no file, or with --split-surface a mesh
-# whose boundary refines it, said on stderr even with -q.
-expect 1 "the default refuses a surface it cannot keep" -- "$tetfront" mesh "$data/good/needle_prism.off" -o "$work/needle.mesh"
+# A surface no attempt keeps (needle fans, with the conformity recovery's room-making off:
+# placement_floor = 0; the default keeps it): refused with no file, or with --split-surface a
+# mesh whose boundary refines it, said on stderr even with -q.
+printf '[mesher]\nplacement_floor = 0\n' > "$work/floor0.toml"
+expect 0 "the default keeps the needle prism" -- "$tetfront" mesh "$data/good/needle_prism.off" -o "$work/needle_kept.mesh" -q
+expect 0 "check the needle prism's mesh against its surface" -- "$tetfront" check "$work/needle_kept.mesh" --surface "$data/good/needle_prism.off"
+expect 1 "refuses a surface it cannot keep" -- "$tetfront" mesh "$data/good/needle_prism.off" -o "$work/needle.mesh" --config "$work/floor0.toml"
 has err.txt "split-surface"
 no_file "$work/needle.mesh" "a refused surface"
-expect 0 "--split-surface meshes it" -- "$tetfront" mesh "$data/good/needle_prism.off" -o "$work/needle.mesh" --split-surface -q
+expect 0 "--split-surface meshes it" -- "$tetfront" mesh "$data/good/needle_prism.off" -o "$work/needle.mesh" --config "$work/floor0.toml" --split-surface -q
 has err.txt "the surface is split"
 expect 1 "the split mesh is not the surface itself" -- "$tetfront" check "$work/needle.mesh" --surface "$data/good/needle_prism.off"
 expect 0 "the split mesh refines the surface" -- "$tetfront" check "$work/needle.mesh" --surface "$data/good/needle_prism.off" --refinement

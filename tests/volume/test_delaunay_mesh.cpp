@@ -90,9 +90,9 @@ TEST(DelaunayMesh, SchoenhardtPolyhedron) {
 // point sees (slivers along the edges, the points an ulp off the edges' lines). When moving
 // points makes no more progress, such a star is meshed afresh without its point, or the point
 // is collapsed onto a neighbour on the same edge; the surface is kept on all 48 prisms (without
-// those last resorts, 3 of them kept Steiner points on their surface).
+// those last resorts and at placement_floor = 0, 3 of them kept Steiner points on their
+// surface; at the default floor the last resorts are rarely needed: see the next test).
 TEST(DelaunayMesh, FanPrismsKeepTheirSurface) {
-  double collapsed = 0, remeshed = 0;
   for (int n : {12, 20})
     for (double h : {0.1, 0.5, 2.0})
       for (int seed = 0; seed < 4; ++seed)
@@ -102,11 +102,27 @@ TEST(DelaunayMesh, FanPrismsKeepTheirSurface) {
           const std::string what = "prism n " + std::to_string(n) + " h " + std::to_string(h) +
                                    " seed " + std::to_string(seed) + " ry " + std::to_string(ry);
           expect_certified(s, r, what.c_str());
-          collapsed += r.stats.at("steiner_collapsed");
-          remeshed += r.stats.at("steiner_stars_remeshed");
         }
-  EXPECT_GT(collapsed, 0);  // both last resorts are taken somewhere in the sweep
-  EXPECT_GT(remeshed, 0);
+}
+
+// Both last resorts, a collapse and a star meshed afresh, on a prism where a point has no room
+// when the points are moved wherever valid at once (placement_floor = 0). At the default floor
+// the points with room go first and neither is needed, and the worst tet before sliver removal
+// is better by orders of magnitude (3.6e-15 -> 3.7e-9 when this was written).
+TEST(DelaunayMesh, LastResortsAndPlacementFloor) {
+  const TriangleSoup s = test::fan_prism(20, 2.0, 1, 0.4);
+  DelaunayMeshOptions at_once;
+  at_once.placement_floor = 0;
+  const VolumeResult r0 = mesh_delaunay(s, at_once);
+  expect_certified(s, r0, "floor 0");
+  EXPECT_GT(r0.stats.at("steiner_collapsed"), 0);
+  EXPECT_GT(r0.stats.at("steiner_stars_remeshed"), 0);
+  const VolumeResult r = mesh_delaunay(s);
+  expect_certified(s, r, "default floor");
+  EXPECT_EQ(r.stats.at("steiner_collapsed"), 0);
+  EXPECT_EQ(r.stats.at("steiner_stars_remeshed"), 0);
+  EXPECT_GT(r.stats.at("q_min_before_improve"), 1e3 * r0.stats.at("q_min_before_improve"));
+  EXPECT_GT(quality_report(r.mesh).q_min, quality_report(r0.mesh).q_min);
 }
 
 // A prism over 32 random points on the circle (tests/data/volume/random_prism_32.off; needles
@@ -115,13 +131,32 @@ TEST(DelaunayMesh, FanPrismsKeepTheirSurface) {
 // neighbour on the same input edge onto it (the recovery still had it on that edge), and the
 // boundary got faces off the surface (the refinement certificate rejected the result). Now the
 // split result certifies.
+// (That is with placement_floor = 0; at the default floor every point comes off.)
 TEST(DelaunayMesh, NothingCollapsesOntoAPointMovedOffTheSurface) {
   const TriangleSoup s = read_surface(std::string(TETFRONT_TEST_DATA) + "/volume/random_prism_32.off");
-  const VolumeResult r = mesh_delaunay(s);
+  DelaunayMeshOptions at_once;
+  at_once.placement_floor = 0;
+  const VolumeResult r = mesh_delaunay(s, at_once);
   EXPECT_TRUE(r.surface_split);
   const Certificate c = certify_result(r, s);
   EXPECT_TRUE(c.valid) << (c.problems.empty() ? "" : c.problems.front());
   EXPECT_EQ(c.off_surface, 0u);
+  expect_certified(s, mesh_delaunay(s), "default floor");
+}
+
+// The third last resort at the default floor: the interior points around a point that cannot
+// move are moved to make room for it. On this prism over 40 random angles it is taken (and one
+// point stays on the surface all the same); the points it moves keep every tet positive, so the
+// split result certifies as a refinement of the surface.
+TEST(DelaunayMesh, RoomMadeAroundAStuckPointKeepsTheMeshValid) {
+  const TriangleSoup s = test::random_fan_prism(40, 0.5, 1);
+  const VolumeResult r = mesh_delaunay(s);
+  EXPECT_GT(r.stats.at("steiner_stars_smoothed"), 0);
+  const Certificate c = certify_result(r, s);
+  EXPECT_TRUE(c.valid) << (c.problems.empty() ? "" : c.problems.front());
+  DelaunayMeshOptions at_once;
+  at_once.placement_floor = 0;
+  EXPECT_EQ(mesh_delaunay(s, at_once).stats.at("steiner_stars_smoothed"), 0);
 }
 
 TEST(DelaunayMesh, RefinementInsideLiftsTheWorstTet) {
@@ -214,10 +249,15 @@ TEST(AftDelaunay, RandomFanPrismsAreClosedByTheAdvancingFront) {
 
 // A prism over 16 random points whose needles keep two Steiner points on its surface in every
 // attempt: refused, or with split_surface a valid mesh whose boundary refines the surface.
+// (With placement_floor = 0, the recovery without its room-making: at the default an attempt
+// keeps the surface.)
 TEST(AftDelaunay, SplitSurfaceWhereNoAttemptKeepsIt) {
   const TriangleSoup s = test::random_fan_prism(16, 0.5, 9);
-  EXPECT_THROW(mesh_aft_delaunay(s, AftOptions{}), std::runtime_error);
-  DelaunayMeshOptions split;
+  DelaunayMeshOptions at_once;
+  at_once.placement_floor = 0;
+  EXPECT_THROW(mesh_aft_delaunay(s, AftOptions{}, at_once), std::runtime_error);
+  EXPECT_TRUE(mesh_aft_delaunay(s, AftOptions{}).surface_kept);
+  DelaunayMeshOptions split = at_once;
   split.split_surface = true;
   const VolumeResult r = mesh_aft_delaunay(s, AftOptions{}, split);
   EXPECT_FALSE(r.surface_kept);
@@ -239,6 +279,7 @@ TEST(AftDelaunay, SplitSurfaceWhereNoAttemptKeepsIt) {
 TEST(AftDelaunay, SplitSurfaceOnlyWhereTheMergedMeshConforms) {
   const TriangleSoup s = read_surface(std::string(TETFRONT_TEST_DATA) + "/volume/random_prism_32_tall.off");
   DelaunayMeshOptions split;
+  split.placement_floor = 0;  // at the default floor an attempt keeps the surface
   split.split_surface = true;
   const VolumeResult r = mesh_aft_delaunay(s, AftOptions{}, split);
   ASSERT_TRUE(r.surface_split);

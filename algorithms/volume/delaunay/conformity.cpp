@@ -109,15 +109,50 @@ class Conformity {
   /// Points that fail are tried again after the others have moved (their fans change), until
   /// a pass moves none; then, as the last resorts, each one's star is meshed afresh without it
   /// or it is collapsed onto a neighbour, and the passes go on while that helps.
-  std::size_t run() {
+  /// With floor > 0, the passes first move points only where their worst tet reaches floor,
+  /// then 1e-4 floor, and only then anywhere valid: a point put next to the surface, with a
+  /// flat tet, leaves its neighbours no room (joint.off: 5 points stayed on the surface, each
+  /// in a star whose kernel had a depth of 1e-17; rotor_small.off: 4), so those with room go
+  /// first. With floor > 0 there is a third last resort, too: the interior points of the star
+  /// moved to make room (smooth_around). floor = 0 is the method as it was before both.
+  std::size_t run(double floor) {
     std::vector<u32> todo;
     for (Kind k : {Kind::OnEdge, Kind::OnFace})
       for (u32 v = 0; v < r_.dt().points().size(); ++v)
         if (r_.kind(v) == k) todo.push_back(v);
-    for (;;) {
+    std::vector<double> floors;
+    if (floor > 0) floors = {floor, 1e-4 * floor};
+    // A pass over the points still on the surface: those whose stars have not changed since
+    // they last failed at this floor are not tried again.
+    auto pass = [&](const std::vector<u32>& todo) {
       std::vector<u32> failed;
-      for (u32 v : todo)
-        if (on_boundary(v) && !remove_from_boundary(v)) failed.push_back(v);
+      for (u32 v : todo) {
+        if (!on_boundary(v)) continue;
+        if (unchanged_since_failure(v) || !remove_from_boundary(v)) {
+          failed_at_[v] = epoch_;
+          failed.push_back(v);
+        }
+      }
+      return failed;
+    };
+    for (double fl : floors) {
+      floor_ = fl;
+      failed_at_.clear();
+      for (;;) {
+        std::vector<u32> failed = pass(todo);
+        if (failed.empty()) {
+          floor_ = 0;
+          return 0;
+        }
+        const bool progress = failed.size() < todo.size();
+        todo = std::move(failed);
+        if (!progress) break;
+      }
+    }
+    floor_ = 0;
+    failed_at_.clear();
+    for (;;) {
+      std::vector<u32> failed = pass(todo);
       if (failed.empty()) return 0;
       if (failed.size() < todo.size()) {
         todo = std::move(failed);
@@ -126,10 +161,69 @@ class Conformity {
       std::vector<u32> still;
       last_resort_ = true;
       for (u32 v : failed)
-        if (on_boundary(v) && !remove_from_boundary(v) && !collapse(v)) still.push_back(v);
+        if (on_boundary(v) && !remove_from_boundary(v) && !collapse(v) &&
+            !(floor > 0 && smooth_around(v) && remove_from_boundary(v)))
+          still.push_back(v);
       last_resort_ = false;
-      if (still.size() == failed.size()) return still.size();
+      failed_at_.clear();
+      if (still.size() == failed.size()) {
+        return still.size();
+      }
       todo = std::move(still);
+    }
+  }
+
+  /// The last resort for a point whose star has no room: the interior points of its star, each
+  /// moved to the best worst quality of its own star (the same search), where that beats where
+  /// it is. Points put next to the surface earlier make flat tets with v that no position of
+  /// v alone mends. True when one moved.
+  bool smooth_around(u32 v) {
+    std::vector<u32> ring;
+    for (u32 t : vertex_tets_[v])
+      if (alive_[t])
+        for (u32 u : tets_[t])
+          if (u != v && kind(u) == Kind::Interior && std::find(ring.begin(), ring.end(), u) == ring.end())
+            ring.push_back(u);
+    bool any = false;
+    for (u32 u : ring) {
+      if (on_boundary(u)) continue;
+      Wedge w;
+      for (u32 t : vertex_tets_[u])
+        if (alive_[t]) w.tets.push_back(t);
+      auto worst_at = [&](const Point3& x) {
+        double q = INFINITY;
+        for (u32 t : w.tets) {
+          std::array<Point3, 4> P;
+          for (int i = 0; i < 4; ++i) P[i] = tets_[t][i] == u ? x : points_[tets_[t][i]];
+          q = std::min(q, quality(P[0], P[1], P[2], P[3]));
+        }
+        return q;
+      };
+      Point3 x;
+      if (!position(u, w, x) || !(worst_at(x) > worst_at(points_[u]))) continue;
+      points_[u] = x;
+      for (u32 t : w.tets) touch(tets_[t]);
+      any = true;
+    }
+    if (any) ++smoothed_;
+    return any;
+  }
+
+  /// Whether no tet on v has changed (or lost its shape) since v last failed.
+  bool unchanged_since_failure(u32 v) const {
+    const auto it = failed_at_.find(v);
+    if (it == failed_at_.end()) return false;
+    for (u32 t : vertex_tets_[v])
+      if (alive_[t])
+        for (u32 x : tets_[t])
+          if (x < stamp_.size() && stamp_[x] > it->second) return false;
+    return true;
+  }
+  void touch(const std::array<u32, 4>& t) {
+    ++epoch_;
+    for (u32 x : t) {
+      if (x >= stamp_.size()) stamp_.resize(x + 1, 0);
+      stamp_[x] = epoch_;
     }
   }
 
@@ -152,6 +246,7 @@ class Conformity {
   std::size_t copies() const { return copy_of_.size(); }
   std::size_t collapsed() const { return collapsed_; }
   std::size_t remeshed() const { return remeshed_; }
+  std::size_t smoothed() const { return smoothed_; }
 
   const ConformityFailures& failures() const { return fails_; }
 
@@ -305,6 +400,7 @@ class Conformity {
         boundary_[face_key(f)] = f;
       }
       if (w == 0) points_[v] = place[0];
+      for (u32 t : wedges[w].tets) touch(tets_[t]);
       if (!wedges[w].fan.empty()) mark_moved(id);
     }
     return true;
@@ -577,6 +673,7 @@ class Conformity {
   }
 
   void count_faces(const std::array<u32, 4>& t, int d) {
+    if (d > 0) touch(t);
     for (const auto& l : kTetFaces) {
       const FaceKey k = face_key({t[l[0]], t[l[1]], t[l[2]]});
       if ((face_count_[k] += d) == 0) face_count_.erase(k);
@@ -704,6 +801,26 @@ class Conformity {
       for (u32 x : f) R = std::max(R, dist(points_[x], points_[v]));
     }
     Point3 x;
+    if (floor_ > 0) {
+      // At a floor, first an upper bound of the worst quality any position can reach: with A
+      // the area of the opposite face and S the sum of its edges' cubes, q_T <= 12 sqrt(2) A h / S
+      // at height h above it, so the deepest point of the half-spaces weighted by
+      // 12 sqrt(2) A / S bounds it. Most points that fail a floor fail it here, without the
+      // search.
+      std::vector<std::pair<Point3, Point3>> weighted;
+      double cmax = 0;
+      for (std::size_t i = 0; i < opp.size(); ++i) {
+        const Point3 &a = points_[opp[i][0]], &b = points_[opp[i][1]], &c = points_[opp[i][2]];
+        const Point3 n = normal(a, b, c);
+        const double l = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+        const double ab = dist(a, b), bc = dist(b, c), ca = dist(c, a);
+        const double w = 6 * std::sqrt(2.0) * l / (ab * ab * ab + bc * bc * bc + ca * ca * ca);
+        cmax = std::max(cmax, w);
+        weighted.push_back({{w * planes[i].first.x, w * planes[i].first.y, w * planes[i].first.z}, a});
+      }
+      for (auto& [n, p] : weighted) n = {n.x / cmax, n.y / cmax, n.z / cmax};
+      if (!(cmax * deepest_point(weighted, points_[v], R, x) >= floor_)) return false;
+    }
     const double depth = deepest_point(planes, points_[v], R, x);
     if (!(depth > 0)) return false;
     auto positive = [&](const Point3& y) {
@@ -716,6 +833,7 @@ class Conformity {
     // of these failed the exact test after the whole search (which took 85% of the time of the
     // conformity step). Test the deepest point alone: no tet on it can be better than 1e-14.
     if (!(depth > 1e-14 * R)) {
+      if (floor_ > 0) return false;  // below any floor
       if (!positive(x)) return false;
       out = x;
       return true;
@@ -727,6 +845,7 @@ class Conformity {
     step *= 0.25;
     x = pattern_search(x, wx, step, step * 1e-4, 200, worst,
                        [](const Point3&, double, double, std::vector<Point3>&) {});
+    if (floor_ > 0 && !(worst(x) >= floor_)) return false;  // run()'s passes at a floor
     if (!positive(x)) return false;
     out = x;
     return true;
@@ -743,9 +862,14 @@ class Conformity {
   ConformityFailures fails_;
   std::size_t collapsed_ = 0;  // points collapsed onto a neighbour
   std::size_t remeshed_ = 0;   // points whose (grown) star was meshed afresh
+  std::size_t smoothed_ = 0;   // stars whose interior points were smoothed for a point
   std::vector<char> moved_;    // Steiner points (and copies) moved off the surface
   static thread_local int nesting_;  // remesh_star() inside remesh_star()
   std::unordered_map<u32, int> remesh_tries_;
+  double floor_ = 0;
+  std::uint64_t epoch_ = 0;
+  std::vector<std::uint64_t> stamp_;               // per vertex: the last change of a tet on it
+  std::unordered_map<u32, std::uint64_t> failed_at_;  // per point: when it last failed
   bool last_resort_ = false;  // run()'s passes after moving alone made no progress
 
   static bool fail(std::size_t& counter) {
@@ -758,14 +882,16 @@ thread_local int Conformity::nesting_ = 0;
 
 }  // namespace
 
-Conformed conform(const Recovery& r, std::vector<std::array<u32, 4>> inside, const std::vector<int>& labels) {
+Conformed conform(const Recovery& r, std::vector<std::array<u32, 4>> inside, const std::vector<int>& labels,
+                  double floor) {
   Conformity c(r, std::move(inside));
   Conformed out;
-  out.left = c.run();
+  out.left = c.run(floor);
   out.mesh = c.mesh(labels);
   out.copies = c.copies();
   out.collapsed = c.collapsed();
   out.remeshed = c.remeshed();
+  out.smoothed = c.smoothed();
   out.failures = c.failures();
   return out;
 }

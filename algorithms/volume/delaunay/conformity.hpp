@@ -23,11 +23,13 @@ struct Conformed {
   std::size_t copies = 0;       ///< points copied for a second wedge
   std::size_t collapsed = 0;    ///< points collapsed onto a neighbour on the surface
   std::size_t remeshed = 0;     ///< points whose star was meshed afresh without them
+  std::size_t smoothed = 0;     ///< stars whose interior points moved to make room for a point
   ConformityFailures failures;
 };
 
 /// Takes every Steiner point off the surface of the inside tets that can be; boundary faces are
-/// labelled with labels[input face].
-Conformed conform(const Recovery& r, std::vector<std::array<u32, 4>> inside, const std::vector<int>& labels);
+/// labelled with labels[input face]. floor: DelaunayMeshOptions::placement_floor.
+Conformed conform(const Recovery& r, std::vector<std::array<u32, 4>> inside, const std::vector<int>& labels,
+                  double floor);
 
 }  // namespace tetfront::delaunay_detail

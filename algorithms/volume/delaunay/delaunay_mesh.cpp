@@ -91,7 +91,7 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
                                                                          ? options.max_refine_points
                                                                          : 4 * pts.size() + 1000)
                                  : 0;
-  Conformed conf = conform(rec, rec.inside_cells(), labels);
+  Conformed conf = conform(rec, rec.inside_cells(), labels, options.placement_floor);
   const std::size_t left = conf.left;
   TetMesh& m = conf.mesh;
   // Only a mesh that keeps the surface: the pipeline discards the others or, with
@@ -130,6 +130,7 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
   s["steiner_copies"] = double(conf.copies);
   s["steiner_collapsed"] = double(conf.collapsed);
   s["steiner_stars_remeshed"] = double(conf.remeshed);
+  s["steiner_stars_smoothed"] = double(conf.smoothed);
   s["layered_faces"] = double(rec.layered_faces());
   s["recovery_rounds"] = double(rec.rounds());
   s["refinement_points"] = double(refined);
