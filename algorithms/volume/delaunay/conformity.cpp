@@ -173,17 +173,23 @@ class Conformity {
     }
   }
 
-  /// The last resort for a point whose star has no room: the interior points of its star, each
-  /// moved to the best worst quality of its own star (the same search), where that beats where
-  /// it is. Points put next to the surface earlier make flat tets with v that no position of
-  /// v alone mends. True when one moved.
+  /// The last resort for a point whose star has no room: the interior points of its star and
+  /// of their stars (two rings), each moved to the best worst quality of its own star (the same
+  /// search), where that beats where it is. Points put next to the surface earlier make flat
+  /// tets with v that no position of v alone mends. True when one moved. (One ring left 2, 8
+  /// and 2 points on oblong, hinge and sh2 under the Delaunay method alone, two rings 0, 2 and
+  /// 0; three rings, or three sweeps over the rings, did no better.)
   bool smooth_around(u32 v) {
     std::vector<u32> ring;
-    for (u32 t : vertex_tets_[v])
-      if (alive_[t])
-        for (u32 u : tets_[t])
-          if (u != v && kind(u) == Kind::Interior && std::find(ring.begin(), ring.end(), u) == ring.end())
-            ring.push_back(u);
+    auto add_ring = [&](u32 c) {
+      for (u32 t : vertex_tets_[c])
+        if (alive_[t])
+          for (u32 u : tets_[t])
+            if (u != v && kind(u) == Kind::Interior && std::find(ring.begin(), ring.end(), u) == ring.end())
+              ring.push_back(u);
+    };
+    add_ring(v);
+    for (std::size_t i = 0, n = ring.size(); i < n; ++i) add_ring(ring[i]);
     bool any = false;
     for (u32 u : ring) {
       if (on_boundary(u)) continue;
