@@ -108,7 +108,8 @@ TEST(DelaunayMesh, FanPrismsKeepTheirSurface) {
 // Both last resorts, a collapse and a star meshed afresh, on a prism where a point has no room
 // when the points are moved wherever valid at once (placement_floor = 0). At the default floor
 // the points with room go first and neither is needed, and the worst tet before sliver removal
-// is better by orders of magnitude (3.6e-15 -> 3.7e-9 when this was written).
+// is better by orders of magnitude (three asked for here; 3.6e-15 -> 3.7e-9 with the floors
+// 1e-3 and 1e-7 only).
 TEST(DelaunayMesh, LastResortsAndPlacementFloor) {
   const TriangleSoup s = test::fan_prism(20, 2.0, 1, 0.4);
   DelaunayMeshOptions at_once;
@@ -144,19 +145,20 @@ TEST(DelaunayMesh, NothingCollapsesOntoAPointMovedOffTheSurface) {
   expect_certified(s, mesh_delaunay(s), "default floor");
 }
 
-// The third last resort at the default floor: the interior points around a point that cannot
-// move are moved to make room for it. On this prism over 40 random angles it is taken (and one
-// point stays on the surface all the same); the points it moves keep every tet positive, so the
-// split result certifies as a refinement of the surface.
+// The third last resort: the interior points around a point that cannot move are moved to make
+// room for it. At the default floor's decades it is rarely needed; with a single floor of 1e-15
+// this prism over 40 random angles takes it (sliver removal off, for time). The points it moves
+// keep every tet positive: the mesh certifies, its surface kept.
 TEST(DelaunayMesh, RoomMadeAroundAStuckPointKeepsTheMeshValid) {
-  const TriangleSoup s = test::random_fan_prism(40, 0.5, 1);
-  const VolumeResult r = mesh_delaunay(s);
+  const TriangleSoup s = test::random_fan_prism(40, 0.5, 4);
+  DelaunayMeshOptions o;
+  o.placement_floor = 1e-15;
+  o.improve_quality = 0;
+  const VolumeResult r = mesh_delaunay(s, o);
   EXPECT_GT(r.stats.at("steiner_stars_smoothed"), 0);
-  const Certificate c = certify_result(r, s);
-  EXPECT_TRUE(c.valid) << (c.problems.empty() ? "" : c.problems.front());
-  DelaunayMeshOptions at_once;
-  at_once.placement_floor = 0;
-  EXPECT_EQ(mesh_delaunay(s, at_once).stats.at("steiner_stars_smoothed"), 0);
+  expect_certified(s, r, "room made");
+  o.placement_floor = 0;
+  EXPECT_EQ(mesh_delaunay(s, o).stats.at("steiner_stars_smoothed"), 0);
 }
 
 TEST(DelaunayMesh, RefinementInsideLiftsTheWorstTet) {

@@ -110,7 +110,7 @@ class Conformity {
   /// a pass moves none; then, as the last resorts, each one's star is meshed afresh without it
   /// or it is collapsed onto a neighbour, and the passes go on while that helps.
   /// With floor > 0, the passes first move points only where their worst tet reaches floor,
-  /// then 1e-4 floor, and only then anywhere valid: a point put next to the surface, with a
+  /// then a tenth of it and so on down to 1e-15, and only then anywhere valid: a point put next to the surface, with a
   /// flat tet, leaves its neighbours no room (joint.off: 5 points stayed on the surface, each
   /// in a star whose kernel had a depth of 1e-17; rotor_small.off: 4), so those with room go
   /// first. With floor > 0 there is a third last resort, too: the interior points of the star
@@ -121,7 +121,11 @@ class Conformity {
       for (u32 v = 0; v < r_.dt().points().size(); ++v)
         if (r_.kind(v) == k) todo.push_back(v);
     std::vector<double> floors;
-    if (floor > 0) floors = {floor, 1e-4 * floor};
+    // Decade by decade: a point that fails one floor takes the next only after every other
+    // point has had its chance at it. (Two floors, 1e-3 and 1e-7, left worst tets of 1e-19 on
+    // oblong and 1e-18 on anchor: points put at once next to the surface; one per decade gives
+    // 7e-9 and 3e-7, in the same time.)
+    for (double f = floor; f >= 1e-15; f *= 0.1) floors.push_back(f);
     // A pass over the points still on the surface: those whose stars have not changed since
     // they last failed at this floor are not tried again.
     auto pass = [&](const std::vector<u32>& todo) {

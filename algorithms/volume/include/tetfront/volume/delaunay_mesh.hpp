@@ -40,8 +40,8 @@ struct DelaunayMeshOptions {
   double refine_quality = 0.2;
   std::size_t max_refine_points = 0;  ///< cap on refinement points (0: 4 N_V + 1000)
   /// Boundary conformity recovery: the Steiner points are first moved off the surface only
-  /// where the worst of their new tets reaches this, then 1e-4 of it, then wherever their tets
-  /// are valid, so that the points with room go before those that would be put next to the
+  /// where the worst of their new tets reaches this, then a tenth of it, and so on down to
+  /// 1e-15, then wherever their tets are valid, so that the points with room go before those that would be put next to the
   /// surface and leave their neighbours flat; and, as a last resort, the interior points
   /// around a point that cannot move are moved to make room for it. 0: wherever valid at once,
   /// and no room made (the recovery as it was before both).
