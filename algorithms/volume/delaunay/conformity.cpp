@@ -1,4 +1,5 @@
 #include "conformity.hpp"
+#include "deepest_point.hpp"
 #include "tetfront/improve/pattern_search.hpp"
 
 #include <algorithm>
@@ -16,74 +17,6 @@
 
 namespace tetfront::delaunay_detail {
 namespace {
-
-// The point deepest inside the half-spaces n_i . (x - p_i) > 0 (n_i unit normals) within the box
-// |x - origin|_inf <= R: a small linear program (maximise t subject to n_i . (x - p_i) >= t),
-// solved by the dense simplex method with Bland's rule from the feasible start x = origin.
-// Returns the depth t (<= 0 when the half-spaces have no common interior near origin).
-double deepest_point(const std::vector<std::pair<Point3, Point3>>& planes, const Point3& origin,
-                     double R, Point3& out) {
-  const std::size_t m = planes.size() + 6, nv = 7, cols = nv + m + 1;
-  std::vector<double> s(planes.size());
-  double t0 = 0;
-  for (std::size_t i = 0; i < planes.size(); ++i) {
-    const auto& [n, p] = planes[i];
-    s[i] = n.x * (origin.x - p.x) + n.y * (origin.y - p.y) + n.z * (origin.z - p.z);
-    t0 = std::min(t0, s[i]);
-  }
-  // Variables z = (u, w, t') >= 0 with x = origin + u - w, t = t' + t0; slack per row.
-  std::vector<double> T((m + 1) * cols, 0.0);
-  auto at = [&](std::size_t r, std::size_t c) -> double& { return T[r * cols + c]; };
-  for (std::size_t i = 0; i < planes.size(); ++i) {
-    const Point3& n = planes[i].first;
-    const double row[3] = {n.x, n.y, n.z};
-    for (int k = 0; k < 3; ++k) at(i, k) = -row[k], at(i, 3 + k) = row[k];
-    at(i, 6) = 1;
-    at(i, cols - 1) = s[i] - t0;
-  }
-  for (int k = 0; k < 3; ++k) {
-    const std::size_t r1 = planes.size() + 2 * k, r2 = r1 + 1;
-    at(r1, k) = 1, at(r1, 3 + k) = -1, at(r1, cols - 1) = R;
-    at(r2, k) = -1, at(r2, 3 + k) = 1, at(r2, cols - 1) = R;
-  }
-  for (std::size_t r = 0; r < m; ++r) at(r, nv + r) = 1;
-  at(m, 6) = -1;  // maximise t'
-  std::vector<std::size_t> basis(m);
-  for (std::size_t r = 0; r < m; ++r) basis[r] = nv + r;
-  const double eps = 1e-12;
-  for (int it = 0; it < 500; ++it) {
-    std::size_t enter = cols;
-    for (std::size_t c = 0; c + 1 < cols; ++c)
-      if (at(m, c) < -eps) {
-        enter = c;
-        break;
-      }
-    if (enter == cols) break;
-    std::size_t leave = m;
-    double best = INFINITY;
-    for (std::size_t r = 0; r < m; ++r)
-      if (at(r, enter) > eps) {
-        const double ratio = at(r, cols - 1) / at(r, enter);
-        if (ratio < best - 1e-15 || (ratio <= best + 1e-15 && leave < m && basis[r] < basis[leave]))
-          best = ratio, leave = r;
-      }
-    if (leave == m) break;  // unbounded: cannot happen inside the box
-    const double pv = at(leave, enter);
-    for (std::size_t c = 0; c < cols; ++c) at(leave, c) /= pv;
-    for (std::size_t r = 0; r <= m; ++r) {
-      if (r == leave) continue;
-      const double f = at(r, enter);
-      if (f == 0) continue;
-      for (std::size_t c = 0; c < cols; ++c) at(r, c) -= f * at(leave, c);
-    }
-    basis[leave] = enter;
-  }
-  double z[7] = {0, 0, 0, 0, 0, 0, 0};
-  for (std::size_t r = 0; r < m; ++r)
-    if (basis[r] < nv) z[basis[r]] = at(r, cols - 1);
-  out = {origin.x + z[0] - z[3], origin.y + z[1] - z[4], origin.z + z[2] - z[5]};
-  return z[6] + t0;
-}
 
 // ---------------------------------------------------------------------------------------------
 // Stage 3: boundary conformity recovery on the inside tets.
@@ -110,71 +43,57 @@ class Conformity {
   /// a pass moves none; then, as the last resorts, each one's star is meshed afresh without it
   /// or it is collapsed onto a neighbour, and the passes go on while that helps.
   /// With floor > 0, the passes first move points only where their worst tet reaches floor,
-  /// then a tenth of it and so on down to 1e-15, and only then anywhere valid: a point put next to the surface, with a
-  /// flat tet, leaves its neighbours no room (joint.off: 5 points stayed on the surface, each
-  /// in a star whose kernel had a depth of 1e-17; rotor_small.off: 4), so those with room go
-  /// first. With floor > 0 there is a third last resort, too: the interior points of the star
-  /// moved to make room (smooth_around). floor = 0 is the method as it was before both.
+  /// then a tenth of it and so on down to 1e-15, and only then anywhere valid: a point put
+  /// next to the surface, with a flat tet, leaves its neighbours no room (joint.off: 5 points
+  /// stayed on the surface, each in a star whose kernel had a depth of 1e-17; rotor_small.off:
+  /// 4), so those with room go first. With floor > 0 there is a third last resort, too: the
+  /// interior points around the point moved to make room (smooth_around). floor = 0 is the
+  /// method as it was before both.
   std::size_t run(double floor) {
     std::vector<u32> todo;
     for (Kind k : {Kind::OnEdge, Kind::OnFace})
       for (u32 v = 0; v < r_.dt().points().size(); ++v)
         if (r_.kind(v) == k) todo.push_back(v);
-    std::vector<double> floors;
     // Decade by decade: a point that fails one floor takes the next only after every other
     // point has had its chance at it. (Two floors, 1e-3 and 1e-7, left worst tets of 1e-19 on
     // oblong and 1e-18 on anchor: points put at once next to the surface; one per decade gives
-    // 7e-9 and 3e-7, in the same time.)
+    // 7e-9 and 3e-7, in the same time.) The last level, 0, is anywhere valid.
+    std::vector<double> floors;
     for (double f = floor; f >= 1e-15; f *= 0.1) floors.push_back(f);
-    // A pass over the points still on the surface: those whose stars have not changed since
-    // they last failed at this floor are not tried again.
-    auto pass = [&](const std::vector<u32>& todo) {
-      std::vector<u32> failed;
-      for (u32 v : todo) {
-        if (!on_boundary(v)) continue;
-        if (unchanged_since_failure(v) || !remove_from_boundary(v)) {
-          failed_at_[v] = epoch_;
-          failed.push_back(v);
-        }
-      }
-      return failed;
-    };
-    for (double fl : floors) {
+    floors.push_back(0);
+    for (const double fl : floors) {
       floor_ = fl;
       failed_at_.clear();
       for (;;) {
-        std::vector<u32> failed = pass(todo);
-        if (failed.empty()) {
-          floor_ = 0;
-          return 0;
+        // A pass over the points still on the surface: those whose stars have not changed
+        // since they last failed at this level are not tried again.
+        std::vector<u32> failed;
+        for (u32 v : todo) {
+          if (!on_boundary(v)) continue;
+          if (unchanged_since_failure(v) || !remove_from_boundary(v)) {
+            failed_at_[v] = epoch_;
+            failed.push_back(v);
+          }
         }
+        if (failed.empty()) return 0;
         const bool progress = failed.size() < todo.size();
         todo = std::move(failed);
-        if (!progress) break;
+        if (progress) continue;
+        if (fl > 0) break;  // on to the next level
+        // Anywhere valid, and no pass moves a point: the last resorts.
+        std::vector<u32> still;
+        last_resort_ = true;
+        for (u32 v : todo)
+          if (on_boundary(v) && !remove_from_boundary(v) && !collapse(v) &&
+              !(floor > 0 && smooth_around(v) && remove_from_boundary(v)))
+            still.push_back(v);
+        last_resort_ = false;
+        failed_at_.clear();
+        if (still.size() == todo.size()) return still.size();
+        todo = std::move(still);
       }
     }
-    floor_ = 0;
-    failed_at_.clear();
-    for (;;) {
-      std::vector<u32> failed = pass(todo);
-      if (failed.empty()) return 0;
-      if (failed.size() < todo.size()) {
-        todo = std::move(failed);
-        continue;
-      }
-      std::vector<u32> still;
-      last_resort_ = true;
-      for (u32 v : failed)
-        if (on_boundary(v) && !remove_from_boundary(v) && !collapse(v) &&
-            !(floor > 0 && smooth_around(v) && remove_from_boundary(v)))
-          still.push_back(v);
-      last_resort_ = false;
-      failed_at_.clear();
-      if (still.size() == failed.size()) {
-        return still.size();
-      }
-      todo = std::move(still);
-    }
+    return todo.size();  // not reached: the last level returns
   }
 
   /// The last resort for a point whose star has no room: the interior points of its star and
