@@ -461,16 +461,28 @@ class Improver {
       return sum > 0 ? 6.0 * std::sqrt(2.0) * six_v / sum : 0.0;
     };
     std::size_t first = 0;  // the face that was worst last time, tried first
+    // Each face's quality at the last point evaluated in full: a full evaluation beats the
+    // best so far, so the search moves there, and more() then reads the qualities at x here
+    // instead of computing them all again.
+    const std::size_t nf = faces_data_.size();
+    q_try_.resize(nf);
+    q_at_.resize(nf);
+    bool have_q_at = false;
+    Point3 q_at_point{};
     auto worst = [&](const Point3& y, double floor) {
       double q = INFINITY;
-      for (std::size_t k = 0; k < faces_data_.size(); ++k) {
+      for (std::size_t k = 0; k < nf; ++k) {
         const std::size_t i = k == 0 ? first : (k == first ? 0 : k);
-        q = std::min(q, q_of(faces_data_[i], y));
+        q_try_[i] = q_of(faces_data_[i], y);
+        q = std::min(q, q_try_[i]);
         if (q <= floor) {
           first = i;
-          break;
+          return q;
         }
       }
+      q_try_.swap(q_at_);
+      have_q_at = true;
+      q_at_point = y;
       return q;
     };
     double wx = worst(x0, -INFINITY);
@@ -481,8 +493,10 @@ class Improver {
       grads.clear();
       const double h = step * 1e-3;
       Point3 sum{0, 0, 0};
-      for (const FaceData& f : faces_data_) {
-        const double q = q_of(f, x);
+      const bool cached = have_q_at && q_at_point.x == x.x && q_at_point.y == x.y && q_at_point.z == x.z;
+      for (std::size_t i = 0; i < nf; ++i) {
+        const FaceData& f = faces_data_[i];
+        const double q = cached ? q_at_[i] : q_of(f, x);
         if (q > wx + 1e-3 * std::fabs(wx) + 1e-300) continue;
         Point3 g{(q_of(f, {x.x + h, x.y, x.z}) - q) / h, (q_of(f, {x.x, x.y + h, x.z}) - q) / h,
                  (q_of(f, {x.x, x.y, x.z + h}) - q) / h};
@@ -557,6 +571,7 @@ class Improver {
     double cubes;
   };
   std::vector<FaceData> faces_data_;  // search()'s scratch
+  std::vector<double> q_try_, q_at_;  // search()'s qualities per face (see worst there)
   // Change stamps: epoch_ counts attempts and changes; stamp_ per vertex, the epoch of the last
   // change to a tet on it (made, removed, reshaped); tried_ per tet, the epoch of its last
   // failed attempt (0: none).
