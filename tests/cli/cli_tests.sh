@@ -43,9 +43,10 @@ for j in stats_default.json stats_dt.json; do
 done
 expect 0 "check the Delaunay mesh against its surface" -- "$tetfront" check "$work/cube_dt.mesh" --surface "$data/good/cube.off"
 # A surface no attempt keeps (needle fans, with the conformity recovery's room-making off:
-# placement_floor = 0; the default keeps it): refused with no file, or with --split-surface a
-# mesh whose boundary refines it, said on stderr even with -q.
-printf '[mesher]\nplacement_floor = 0\n' > "$work/floor0.toml"
+# placement_floor = 0, and the AFT's first round at 0.1 as before 0.05; the defaults keep it):
+# refused with no file, or with --split-surface a mesh whose boundary refines it, said on
+# stderr even with -q.
+printf '[mesher]\nplacement_floor = 0\nfirst_round_quality = 0.1\n' > "$work/floor0.toml"
 expect 0 "the default keeps the needle prism" -- "$tetfront" mesh "$data/good/needle_prism.off" -o "$work/needle_kept.mesh" -q
 expect 0 "check the needle prism's mesh against its surface" -- "$tetfront" check "$work/needle_kept.mesh" --surface "$data/good/needle_prism.off"
 expect 1 "refuses a surface it cannot keep" -- "$tetfront" mesh "$data/good/needle_prism.off" -o "$work/needle.mesh" --config "$work/floor0.toml"

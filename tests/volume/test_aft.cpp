@@ -98,6 +98,31 @@ TEST_P(AftPolicies, PlainMethodLeavesACertifiedPartialMesh) {
   EXPECT_GE(x.q.q_min, o.min_quality);
 }
 
+// The first round demands 0.05 (the default), not 0.1: the first stage leaves less to the
+// repairs, and they take out fewer tets, while nearly every tet stays above 0.1 (box(13), k = 1.2:
+// 236 faces left and 1,046 tets taken out against 288 and 3,706; 99.6% of tets above 0.1).
+TEST(Aft, AMilderFirstRoundLeavesLessToTheRepairs) {
+  const TriangleSoup box = make_box(13);
+  AftOptions o;
+  o.size.k = 1.2;
+  AftOptions strict = o;
+  strict.first_round_quality = 0.1;
+  const Outcome x = mesh(box, o), y = mesh(box, strict);
+  report("box(13), first round 0.05", box, x);
+  report("box(13), first round 0.1", box, y);
+  EXPECT_TRUE(x.c.valid) << first_problem(x.c);
+  EXPECT_TRUE(y.c.valid) << first_problem(y.c);
+  EXPECT_EQ(x.r.leftover.triangles.size(), 0u);
+  EXPECT_LT(x.r.stats.at("leftover_before_repairs"), y.r.stats.at("leftover_before_repairs"));
+  EXPECT_LT(2 * x.r.stats.at("tets_removed"), y.r.stats.at("tets_removed"));
+  std::size_t good = 0;
+  for (const auto& t : x.r.mesh.tets)
+    good += quality(x.r.mesh.points[t[0].index()], x.r.mesh.points[t[1].index()],
+                    x.r.mesh.points[t[2].index()], x.r.mesh.points[t[3].index()]) > 0.1;
+  EXPECT_GE(double(good), 0.995 * double(x.r.mesh.tets.size()));
+  EXPECT_GE(x.q.q_min, o.min_quality);
+}
+
 TEST_P(AftPolicies, SphereIsCertified) {
   const TriangleSoup s = make_icosphere(3);
   AftOptions o;

@@ -252,16 +252,19 @@ TEST(AftDelaunay, RandomFanPrismsAreClosedByTheAdvancingFront) {
 // A prism over 16 random points whose needles keep two Steiner points on its surface in every
 // attempt: refused, or with split_surface a valid mesh whose boundary refines the surface.
 // (With placement_floor = 0, the recovery without its room-making: at the default an attempt
-// keeps the surface.)
+// keeps the surface. And with the AFT's first round at 0.1, as before 0.05 became the default:
+// at 0.05 the AFT leaves a cavity that the recovery at floor 0 can take.)
 TEST(AftDelaunay, SplitSurfaceWhereNoAttemptKeepsIt) {
   const TriangleSoup s = test::random_fan_prism(16, 0.5, 9);
+  AftOptions aft;
+  aft.first_round_quality = 0.1;
   DelaunayMeshOptions at_once;
   at_once.placement_floor = 0;
-  EXPECT_THROW(mesh_aft_delaunay(s, AftOptions{}, at_once), std::runtime_error);
-  EXPECT_TRUE(mesh_aft_delaunay(s, AftOptions{}).surface_kept);
+  EXPECT_THROW(mesh_aft_delaunay(s, aft, at_once), std::runtime_error);
+  EXPECT_TRUE(mesh_aft_delaunay(s, aft).surface_kept);
   DelaunayMeshOptions split = at_once;
   split.split_surface = true;
-  const VolumeResult r = mesh_aft_delaunay(s, AftOptions{}, split);
+  const VolumeResult r = mesh_aft_delaunay(s, aft, split);
   EXPECT_FALSE(r.surface_kept);
   EXPECT_TRUE(r.surface_split);
   EXPECT_GT(r.stats.at("delaunay_steiner_left_on_surface"), 0);

@@ -379,7 +379,7 @@ class Aft {
   /// The face's threshold scale (AftOptions::shape_scale): below 1 only on input faces and on
   /// faces whose shortest edge is an input edge, whose shape caps the quality of their tets.
   double shape_scale(const aft::FaceRec& f) const {
-    if (!(o_.shape_scale > 0) || !(o_.first_round_quality > 0)) return 1;
+    if (!(o_.shape_scale > 0)) return 1;
     double l2[3], sum = 0;
     int shortest = 0;
     for (int i = 0; i < 3; ++i) {
@@ -389,7 +389,7 @@ class Aft {
     }
     if (!(sum > 0)) return 1;
     const double q_tri = 4 * std::sqrt(3.0) * f.area / sum;
-    const double s = o_.shape_scale * q_tri / o_.first_round_quality;
+    const double s = o_.shape_scale * q_tri / AftOptions::kShapeReference;
     if (!(s < 1)) return 1;
     if (!f.original && !input_edges_.count(edge_key(f.v[shortest], f.v[(shortest + 1) % 3]))) return 1;
     return std::max(s, 0.0);

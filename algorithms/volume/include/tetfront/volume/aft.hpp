@@ -60,17 +60,23 @@ struct AftOptions {
   double min_quality = 1e-2;            ///< never accept tets of lower q_T (degenerate)
   /// The quality demanded in the first round; each round that follows demands `relax` times
   /// less, down to min_quality (good tets first leave a better front for the hard places).
-  double first_round_quality = 0.1;
+  /// 0.05 rather than 0.1: on cube_u_m107 the first stage then leaves 1,130 faces instead of
+  /// 4,188, the repairs take out 8,552 tets instead of 36,027, and the whole method takes
+  /// 13.8 instead of 17.1 us per tet, with q_min 0.052 and 99.86% of tets above 0.1.
+  double first_round_quality = 0.05;
   double relax = 0.3;
   /// Faces whose shape caps the quality of any tet on them: the best tet on a needle or a cap
   /// of quality q_tri (4 sqrt(3) area / sum of squared edges) has q_T about 0.9 q_tri. An input
   /// face, or a face whose shortest edge is an input edge, with shape_scale * q_tri below
-  /// first_round_quality has every quality threshold (rounds, min_quality, stars) scaled by
-  /// shape_scale * q_tri / first_round_quality, so that its floor is min_quality / first_round
+  /// kShapeReference has every quality threshold (rounds, min_quality, stars) scaled by
+  /// shape_scale * q_tri / kShapeReference, so that its floor is min_quality / kShapeReference
   /// = 1/10 of q_tri with the defaults: its good tets are made where an absolute threshold
   /// would leave it to the fallback (0: absolute thresholds only). Measured on the corpus, 0.7
   /// gives a better q_min on some models but keeps fewer meshed than 1.
   double shape_scale = 1.0;
+  /// The quality the shape scale is relative to (the first round's threshold when it was 0.1;
+  /// kept apart from it so that the needles are treated as before).
+  static constexpr double kShapeReference = 0.1;
   double vicinity = 1.0;                ///< finiteness rule, as a fraction of h
   /// Quality order: a new point's tet counts this fraction of its quality (existing points are
   /// preferred: fewer points, a front that closes).
