@@ -34,7 +34,7 @@ namespace tetfront {
 
 struct DelaunayMeshOptions {
   std::size_t max_steiner = 0;  ///< cap on recovery's Steiner points (0: 20 N_V + 1000)
-  int max_rounds = 500;         ///< cap on recovery rounds
+  int max_rounds = 1000;        ///< cap on recovery rounds (mpi.off needs 790, in 3 s)
   /// Delaunay refinement after recovery: circumcentres of inside tets with q_T below this are
   /// inserted where they take no surface face or edge (0: none, the paper's method).
   double refine_quality = 0.2;
