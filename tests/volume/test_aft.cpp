@@ -115,11 +115,7 @@ TEST(Aft, AMilderFirstRoundLeavesLessToTheRepairs) {
   EXPECT_EQ(x.r.leftover.triangles.size(), 0u);
   EXPECT_LT(x.r.stats.at("leftover_before_repairs"), y.r.stats.at("leftover_before_repairs"));
   EXPECT_LT(2 * x.r.stats.at("tets_removed"), y.r.stats.at("tets_removed"));
-  std::size_t good = 0;
-  for (const auto& t : x.r.mesh.tets)
-    good += quality(x.r.mesh.points[t[0].index()], x.r.mesh.points[t[1].index()],
-                    x.r.mesh.points[t[2].index()], x.r.mesh.points[t[3].index()]) > 0.1;
-  EXPECT_GE(double(good), 0.995 * double(x.r.mesh.tets.size()));
+  EXPECT_GE(double(x.q.above[0]), 0.995 * double(x.r.mesh.tets.size()));  // q > 0.1
   EXPECT_GE(x.q.q_min, o.min_quality);
 }
 

@@ -41,10 +41,10 @@ struct DelaunayMeshOptions {
   std::size_t max_refine_points = 0;  ///< cap on refinement points (0: 4 N_V + 1000)
   /// Boundary conformity recovery: the Steiner points are first moved off the surface only
   /// where the worst of their new tets reaches this, then a tenth of it, and so on down to
-  /// 1e-15, then wherever their tets are valid, so that the points with room go before those that would be put next to the
-  /// surface and leave their neighbours flat; and, as a last resort, the interior points
-  /// around a point that cannot move are moved to make room for it. 0: wherever valid at once,
-  /// and no room made (the recovery as it was before both).
+  /// 1e-15, then wherever their tets are valid, so that the points with room go before those
+  /// that would be put next to the surface and leave their neighbours flat; and, as a last
+  /// resort, the interior points around a point that cannot move are moved to make room for
+  /// it. 0: wherever valid at once, and no room made (the recovery as it was before both).
   double placement_floor = 1e-3;
   /// Sliver removal, the method's last step: tets of q_T below this are improved by flips and
   /// by moving the method's inner points (improve.hpp), the surface and every point on it kept
