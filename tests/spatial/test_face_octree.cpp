@@ -2,6 +2,7 @@
 // through insertions and removals.
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -22,10 +23,14 @@ TEST(FaceOctree, LevelsFollowTheRadius) {
   EXPECT_EQ(t.level_of(0.9), 3);
 }
 
-TEST(FaceOctree, QueriesMatchBruteForce) {
+// With `coarser` levels the query prunes a child by its cell grown by r + 2^-coarser of its size;
+// radii of exactly 2^-k sit on that bound, and queries exactly touching a face's ball are kept.
+class FaceOctreeQueries : public ::testing::TestWithParam<int> {};
+
+TEST_P(FaceOctreeQueries, MatchBruteForce) {
   auto rng = test::seeded_rng(41);
   std::uniform_real_distribution<double> u(0, 1), r(0.001, 0.1);
-  FaceOctree t({0, 0, 0}, 1.0);
+  FaceOctree t({0, 0, 0}, 1.0, 24, GetParam());
   struct Face {
     Point3 c;
     double r;
@@ -36,7 +41,8 @@ TEST(FaceOctree, QueriesMatchBruteForce) {
   for (int step = 0; step < 20000; ++step) {
     const int op = step < 3000 ? 0 : static_cast<int>(u(rng) * 3);
     if (op == 0) {  // insert; radii over two orders of magnitude put faces on several levels
-      const double rad = std::pow(r(rng), 1.5);
+      const double rad = u(rng) < 0.2 ? std::ldexp(1.0, -static_cast<int>(3 + u(rng) * 8))
+                                      : std::pow(r(rng), 1.5);
       faces.push_back({{u(rng), u(rng), u(rng)}, rad, true});
       t.insert(static_cast<std::uint32_t>(faces.size() - 1), faces.back().c, rad);
     } else if (op == 1) {  // remove a random live face
@@ -46,8 +52,14 @@ TEST(FaceOctree, QueriesMatchBruteForce) {
         t.remove(static_cast<std::uint32_t>(i));
       }
     } else {  // query
-      const Point3 x{u(rng), u(rng), u(rng)};
-      const double q = r(rng);
+      Point3 x{u(rng), u(rng), u(rng)};
+      double q = r(rng);
+      if (u(rng) < 0.1 && !faces.empty()) {  // a ball that just reaches a face's ball along x
+        const Face& f = faces[static_cast<std::size_t>(u(rng) * double(faces.size())) % faces.size()];
+        x = {f.c.x + 0.25, f.c.y, f.c.z};
+        q = 0.25 - f.r;
+        if (!(q > 0)) q = 0.01;
+      }
       std::vector<std::uint32_t> got, want;
       t.query(x, q, [&](std::uint32_t f) { got.push_back(f); });
       for (std::size_t i = 0; i < faces.size(); ++i) {
@@ -67,6 +79,8 @@ TEST(FaceOctree, QueriesMatchBruteForce) {
   EXPECT_EQ(mismatches, 0u);
   EXPECT_GT(found, 1000u);
 }
+
+INSTANTIATE_TEST_SUITE_P(Coarser, FaceOctreeQueries, ::testing::Values(0, 1, 2));
 
 }  // namespace
 }  // namespace tetfront

@@ -1,11 +1,13 @@
 #include "tetfront/spatial/face_octree.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace tetfront {
 
 FaceOctree::FaceOctree(const Point3& lo, double H, int max_level, int coarser)
-    : lo_(lo), H_(H), max_level_(max_level), coarser_(std::max(0, coarser)) {
+    : lo_(lo), H_(H), max_level_(max_level), coarser_(std::max(0, coarser)),
+      radius_bound_(std::ldexp(1.0, -coarser_)) {
   nodes_.emplace_back();
 }
 

@@ -83,11 +83,12 @@ class FaceOctree {
       const double lim = r + e.radius;
       if (ex * ex + ey * ey + ez * ez <= lim * lim) visit(e);
     }
-    // Faces below a child have radius <= its size and centres in its cell. The children to
-    // visit are found first and their memory prefetched, so that the cache misses of a large
-    // tree overlap instead of following one another.
+    // Faces below a child have centres in its cell and radius <= its size times 2^-coarser
+    // (a face sits `coarser` levels above its own). The children to visit are found first and
+    // their memory prefetched, so that the cache misses of a large tree overlap instead of
+    // following one another.
     const double half = size / 2;
-    const double reach = r + half;
+    const double reach = r + half * radius_bound_;
     int visit_list[8], count = 0;
     for (int i = 0; i < 8; ++i) {
       if (node.below[i] == 0) continue;
@@ -118,6 +119,7 @@ class FaceOctree {
   double H_;
   int max_level_;
   int coarser_;
+  double radius_bound_;  ///< 2^-coarser: a face's radius over its node's cell size, at most
   std::vector<Node> nodes_;
   std::vector<Entry> where_;
   std::size_t size_ = 0;
