@@ -451,15 +451,15 @@ class Aft {
       front_.octree().query_items(C, reach, [&](const FaceOctree::Item& e) {
         if (e.face != fid) near_.push_back(e);
       });
-      // Front points near the ideal point, on the inner side of f.
+      // Front points near the ideal point, on the inner side of f. A vertex of several near
+      // faces is looked at once: its mark comes before its point (a cache miss on large fronts).
+      if (seen_.size() < points_.size() + 1) seen_.resize(points_.size() + 1, 0);
       for (const FaceOctree::Item& g : near_)
         for (std::uint32_t v : g.v) {
-          if (v == a || v == b || v == c) continue;
+          if (seen_[v] == stamp || v == a || v == b || v == c) continue;
+          seen_[v] = stamp;
           const Point3& p = points_[v];
           if (dist2(C, p) > reach * reach) continue;
-          if (v >= seen_.size()) seen_.resize(points_.size() + 1, 0);
-          if (seen_[v] == stamp) continue;
-          seen_[v] = stamp;
           candidates_.push_back({v, dist2(P, p), 0, p});
         }
     }
@@ -780,7 +780,7 @@ class Aft {
   std::size_t input_points_ = 0;
   std::vector<char> tets_alive_;
   std::vector<std::vector<std::uint32_t>> vertex_tets_;
-  std::vector<std::uint32_t> seen_;  ///< per vertex, the step that last listed it as a candidate
+  std::vector<std::uint32_t> seen_;  ///< per vertex, the step that last looked at it as a candidate
   std::vector<FaceOctree::Item> near_;  ///< the front faces near the current one (copies)
   std::vector<Candidate> candidates_;
 };
