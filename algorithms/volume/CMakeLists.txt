@@ -13,16 +13,32 @@ find_path(NGLIB_INCLUDE_DIR netgen/nglib.h REQUIRED)
 add_library(tetfront_volume
   compare/common.cpp
   compare/cgal_mesh3.cpp
-  compare/gmsh_mesher.cpp
-  compare/netgen_mesher.cpp
+  compare/peers.cpp
   compare/tetgen_mesher.cpp
 )
 add_library(tetfront::volume ALIAS tetfront_volume)
 target_include_directories(tetfront_volume PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_include_directories(tetfront_volume SYSTEM PRIVATE ${GMSH_INCLUDE_DIR} ${NGLIB_INCLUDE_DIR})
 target_link_libraries(tetfront_volume PUBLIC tetfront_mesh tetfront_improve
-                      PRIVATE CGAL::CGAL ${GMSH_LIB} ${NGLIB} ${NGMESH_LIB})
+                      PRIVATE CGAL::CGAL ${CMAKE_DL_LIBS})
 target_compile_options(tetfront_volume PRIVATE -Wall -Wextra)
+
+# Gmsh and Netgen in a plugin loaded on first use (compare/peers.hpp): linked into the programs,
+# their hundred libraries cost every start some 250 ms. The plugin uses tetfront's headers but
+# none of its libraries (--no-undefined checks that), so no tetfront state exists twice.
+add_library(tetfront_peers MODULE compare/gmsh_peer.cpp compare/netgen_peer.cpp
+                                  compare/peers_plugin.cpp)
+target_include_directories(tetfront_peers PRIVATE
+  $<TARGET_PROPERTY:tetfront_volume,INTERFACE_INCLUDE_DIRECTORIES>
+  $<TARGET_PROPERTY:tetfront_mesh,INTERFACE_INCLUDE_DIRECTORIES>
+  $<TARGET_PROPERTY:tetfront_kernel,INTERFACE_INCLUDE_DIRECTORIES>)
+target_include_directories(tetfront_peers SYSTEM PRIVATE ${GMSH_INCLUDE_DIR} ${NGLIB_INCLUDE_DIR})
+target_link_libraries(tetfront_peers PRIVATE ${GMSH_LIB} ${NGLIB} ${NGMESH_LIB})
+target_link_options(tetfront_peers PRIVATE -Wl,--no-undefined)
+target_compile_options(tetfront_peers PRIVATE -Wall -Wextra)
+set_target_properties(tetfront_peers PROPERTIES PREFIX "lib" OUTPUT_NAME tetfront_peers)
+target_compile_definitions(tetfront_volume PRIVATE
+                           TETFRONT_PEERS_PLUGIN="$<TARGET_FILE:tetfront_peers>")
+add_dependencies(tetfront_volume tetfront_peers)
 
 # The advancing front technique.
 target_sources(tetfront_volume PRIVATE aft/aft.cpp aft/background_size.cpp)

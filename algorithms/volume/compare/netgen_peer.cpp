@@ -1,7 +1,9 @@
 // Netgen's volume mesher (advancing front with Delaunay start-up, then optimisation), through
-// nglib, as a comparison mesher.
+// nglib, as a comparison mesher: the part that calls Netgen, in the peer-mesher plugin
+// (peers.hpp; mesh_netgen in peers.cpp checks the input and the options and converts the
+// result).
 //
-// Pipeline: check the soup is closed and outward; Ng_Init; a new mesh; the input's points
+// Pipeline: check the soup is closed and outward (peers.cpp); Ng_Init; a new mesh; the input's points
 // (Ng_AddPoint, 1-based, so point i + 1 is input point i) and triangles (Ng_AddSurfaceElement);
 // Ng_GenerateVolumeMesh with Ng_Meshing_Parameters (maxh from the input's mean edge length unless
 // given); read back the points and tets; Ng_DeleteMesh, Ng_Exit. The output is matched to the
@@ -22,8 +24,6 @@
 // - Include <netgen/nglib.h> inside namespace nglib { }: it declares global names (Ng_Mesh, ...).
 //   Do not use Netgen's CMake config (it pulls MPI, Python and METIS); find_library instead.
 
-#include "tetfront/volume/netgen_mesher.hpp"
-
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -31,7 +31,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "common.hpp"
+#include "peers.hpp"
 
 namespace nglib {
 #include <netgen/nglib.h>
@@ -41,22 +41,12 @@ namespace netgen {
 extern int printmessage_importance;  // libmesh.so: messages of higher importance are printed
 }
 
-#if defined(__SANITIZE_ADDRESS__)
-// LeakSanitizer (TETFRONT_SANITIZE builds): Netgen's libraries register their classes for
-// archiving when they are loaded (ngcore::RegisterClassForArchive) and keep the names
-// __cxa_demangle returned (992 bytes in 34 blocks, from realloc), so every program that links
-// nglib "leaks" before main. libstdc++ has no frame pointers, so the fast unwinder's stack ends
-// there and Netgen's frames cannot be named: the suppression is for blocks from realloc, which
-// our C++ code never calls. This file is linked exactly when nglib is (nothing else refers to
-// nglib), so the hook comes with the library it is for.
-extern "C" const char* __lsan_default_suppressions() { return "leak:__interceptor_realloc\n"; }
-#endif
+// (The LeakSanitizer suppression for nglib's start-up blocks is in peers.cpp, the loader.)
 
 namespace tetfront {
 namespace {
 
 std::mutex netgen_mutex;
-constexpr const char* kWho = "mesh_netgen";
 
 const char* result_name(nglib::Ng_Result r) {
   switch (r) {
@@ -96,20 +86,12 @@ class NetgenSession {
 
 }  // namespace
 
-VolumeResult mesh_netgen(const TriangleSoup& surface, const NetgenOptions& o) {
-  compare::check_closed_outward(surface, kWho);
-  auto bad = [](const std::string& why) {
-    throw std::invalid_argument(std::string(kWho) + ": " + why);
-  };
-  if (!(o.maxh >= 0) || !std::isfinite(o.maxh)) bad("maxh must be >= 0 (0: from the input)");
-  if (!(o.fineness >= 0 && o.fineness <= 1)) bad("fineness must be in [0, 1]");
-  if (!(o.grading >= 0 && o.grading <= 1)) bad("grading must be in [0, 1]");
-  if (o.optsteps < 0) bad("optsteps must be >= 0");
-  const double maxh = o.maxh > 0 ? o.maxh : compare::mean_edge_length(surface);
-  if (!(maxh > 0) || !std::isfinite(maxh)) bad("the surface has no positive mean edge length");
+namespace compare {
 
-  compare::ForeignMesh out;
-  double seconds = 0;
+PeerRun run_netgen(const TriangleSoup& surface, const NetgenOptions& o, double maxh,
+                   const std::string& who) {
+  PeerRun run;
+  ForeignMesh& out = run.mesh;
   {
     const std::lock_guard<std::mutex> lock(netgen_mutex);
     const NetgenSession session(o.verbose);
@@ -134,18 +116,18 @@ VolumeResult mesh_netgen(const TriangleSoup& surface, const NetgenOptions& o) {
     try {
       result = nglib::Ng_GenerateVolumeMesh(mesh, &mp);
     } catch (const std::exception& e) {
-      throw std::runtime_error(std::string(kWho) + ": Ng_GenerateVolumeMesh failed: " + e.what());
+      throw std::runtime_error(who + ": Ng_GenerateVolumeMesh failed: " + e.what());
     } catch (...) {
-      throw std::runtime_error(std::string(kWho) +
+      throw std::runtime_error(who +
                                ": Ng_GenerateVolumeMesh failed (unknown exception)");
     }
-    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (result != nglib::NG_OK)
-      throw std::runtime_error(std::string(kWho) + ": Ng_GenerateVolumeMesh: " +
+      throw std::runtime_error(who + ": Ng_GenerateVolumeMesh: " +
                                result_name(result));
 
     const int np = nglib::Ng_GetNP(mesh), ne = nglib::Ng_GetNE(mesh);
-    if (ne <= 0) throw std::runtime_error(std::string(kWho) + ": Netgen produced no tets");
+    if (ne <= 0) throw std::runtime_error(who + ": Netgen produced no tets");
     out.points.resize(std::size_t(np));
     for (int i = 0; i < np; ++i) {
       double x[3];
@@ -157,21 +139,19 @@ VolumeResult mesh_netgen(const TriangleSoup& surface, const NetgenOptions& o) {
       int pi[10];  // room for any element type, though only tets are expected
       const nglib::Ng_Volume_Element_Type type = nglib::Ng_GetVolumeElement(mesh, e + 1, pi);
       if (type != nglib::NG_TET)
-        throw std::runtime_error(std::string(kWho) + ": element " + std::to_string(e + 1) +
+        throw std::runtime_error(who + ": element " + std::to_string(e + 1) +
                                  " is not a tet (type " + std::to_string(int(type)) + ")");
       for (int k = 0; k < 4; ++k) {
         if (pi[k] < 1 || pi[k] > np)
-          throw std::runtime_error(std::string(kWho) + ": element " + std::to_string(e + 1) +
+          throw std::runtime_error(who + ": element " + std::to_string(e + 1) +
                                    " refers to point " + std::to_string(pi[k]));
         out.tets[std::size_t(e)][k] = std::uint32_t(pi[k] - 1);
       }
     }
   }
 
-  VolumeResult r = compare::to_volume_result(surface, out, kWho);
-  r.stats["netgen_time_s"] = seconds;
-  r.stats["maxh"] = maxh;
-  return r;
+  return run;
 }
 
+}  // namespace compare
 }  // namespace tetfront

@@ -1,6 +1,8 @@
-// Gmsh's 3D Delaunay (Mesh.Algorithm3D = 1) and HXT (10) as comparison meshers.
+// Gmsh's 3D Delaunay (Mesh.Algorithm3D = 1) and HXT (10) as comparison meshers: the part that
+// calls Gmsh, in the peer-mesher plugin (peers.hpp; mesh_gmsh in peers.cpp checks the input and
+// converts the result).
 //
-// Pipeline: check the soup is closed and outward; initialise Gmsh (no configuration files, so the
+// Pipeline: check the soup is closed and outward (peers.cpp); initialise Gmsh (no configuration files, so the
 // user's gmshrc cannot change the result); add one discrete surface holding the input's nodes
 // (tags 1..N, in input order) and triangles, a surface loop on it and a volume in the loop
 // (built-in kernel), synchronise, generate(3); read back every node and every 4-node tet; finalise.
@@ -26,8 +28,6 @@
 // - The size of the new tets comes from the surface (Gmsh's mesh size at the boundary nodes,
 //   extended inward), so the output is about as fine as the input surface.
 
-#include "tetfront/volume/gmsh_mesher.hpp"
-
 #include <gmsh.h>
 
 #include <algorithm>
@@ -37,16 +37,12 @@
 #include <string>
 #include <vector>
 
-#include "common.hpp"
+#include "peers.hpp"
 
 namespace tetfront {
 namespace {
 
 std::mutex gmsh_mutex;
-
-const char* name_of(GmshOptions::Algorithm a) {
-  return a == GmshOptions::Algorithm::Hxt ? "mesh_gmsh (HXT)" : "mesh_gmsh (Delaunay)";
-}
 
 /// Initialises Gmsh and finalises it on every way out.
 struct GmshSession {
@@ -67,12 +63,11 @@ std::string last_error() {
 
 }  // namespace
 
-VolumeResult mesh_gmsh(const TriangleSoup& surface, const GmshOptions& o) {
-  const std::string who = name_of(o.algorithm);
-  compare::check_closed_outward(surface, who);
+namespace compare {
 
-  compare::ForeignMesh out;
-  double seconds = 0;
+PeerRun run_gmsh(const TriangleSoup& surface, const GmshOptions& o, const std::string& who) {
+  PeerRun run;
+  ForeignMesh& out = run.mesh;
   {
     const std::lock_guard<std::mutex> lock(gmsh_mutex);
     const GmshSession session;
@@ -115,7 +110,7 @@ VolumeResult mesh_gmsh(const TriangleSoup& surface, const GmshOptions& o) {
     } catch (...) {
       fail("generate(3) failed");
     }
-    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     std::vector<std::size_t> node_tags, tet_tags, tet_nodes;
     std::vector<double> node_coords, parametric;
@@ -147,9 +142,8 @@ VolumeResult mesh_gmsh(const TriangleSoup& surface, const GmshOptions& o) {
       }
   }
 
-  VolumeResult r = compare::to_volume_result(surface, out, who);
-  r.stats["gmsh_time_s"] = seconds;
-  return r;
+  return run;
 }
 
+}  // namespace compare
 }  // namespace tetfront
