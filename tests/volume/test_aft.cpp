@@ -307,5 +307,34 @@ TEST(Aft, WorkBudgetStopsWithACertifiedPartialMesh) {
   EXPECT_EQ(free.r.stats.at("over_budget"), 0);
 }
 
+// The budget's early rules: a front that tests on without advancing (conflict tests per step)
+// and, with the coarsening size only, a front grown past max_front_per_face * N_F + 10^4.
+TEST(Aft, WorkBudgetStopsATestingOrGrowingFrontEarly) {
+  const TriangleSoup s = make_box(30);  // 10,800 faces, some 27 conflict tests per step
+  AftOptions o;
+  o.repairs = 0;
+  AftOptions rate = o;
+  rate.rate_after_tests = 1e5;
+  rate.max_tests_per_step = 20;
+  const Outcome r = mesh(s, rate);
+  EXPECT_TRUE(r.c.valid) << first_problem(r.c);
+  EXPECT_EQ(r.r.stats.at("over_budget"), 1);
+  EXPECT_GT(r.r.stats.at("conflict_tests"), 1e5);
+  EXPECT_LT(r.r.stats.at("conflict_tests"), 2e5);
+  EXPECT_GT(r.r.leftover.triangles.size(), 0u);
+  rate.max_tests_per_step = 40;  // above the box's rate: no stop
+  EXPECT_EQ(mesh(s, rate).r.stats.at("over_budget"), 0);
+
+  AftOptions grow = o;
+  grow.max_front_per_face = 1e-9;  // 10^4 faces at most: the box's own front is more
+  const Outcome g = mesh(s, grow);
+  EXPECT_TRUE(g.c.valid) << first_problem(g.c);
+  EXPECT_EQ(g.r.stats.at("over_budget"), 1);
+  EXPECT_EQ(g.r.leftover.triangles.size(), s.triangles.size());  // stopped before the first tet
+  grow.size.kind = SizeField::Kind::Constant;  // a size function may ask for a larger front
+  grow.size.h0 = 1.0 / 30;
+  EXPECT_EQ(mesh(s, grow).r.stats.at("over_budget"), 0);
+}
+
 }  // namespace
 }  // namespace tetfront

@@ -93,6 +93,9 @@ AftOptions aft_options(const Params& p) {
   o.max_repair_layers = int_in(p, "max_repair_layers", o.max_repair_layers, 0, 100);
   o.star_faces = int_in(p, "star_faces", o.star_faces, 0, 1000000);
   o.max_tets_per_face = non_negative(p, "max_tets_per_face", o.max_tets_per_face);
+  o.max_tests_per_step = non_negative(p, "max_tests_per_step", o.max_tests_per_step);
+  o.rate_after_tests = non_negative(p, "rate_after_tests", o.rate_after_tests);
+  o.max_front_per_face = non_negative(p, "max_front_per_face", o.max_front_per_face);
   o.profile = p.get_bool("profile", false);
   return o;
 }

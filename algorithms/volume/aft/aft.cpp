@@ -85,6 +85,8 @@ class Aft {
       budget_ = static_cast<std::size_t>(o_.max_tets_per_face * static_cast<double>(input_boundary_.size())) + 10000;
     // Conflict tests: some 70 per input face on the cube fronts, 250 on small structured boxes.
     test_budget_ = 10 * budget_ + 10'000'000;
+    if (o_.max_tets_per_face > 0 && o_.max_front_per_face > 0 && o_.size.kind == SizeField::Kind::Coarsening)
+      front_budget_ = static_cast<std::size_t>(o_.max_front_per_face * static_cast<double>(input_boundary_.size())) + 10000;
     min_cos_dihedral_ = std::cos(o.min_front_dihedral_deg * std::numbers::pi / 180);
     // rho: the shortest input edge. No new point comes closer than rho to a front point, so the
     // smallest vertex distance never decreases and the method ends (the paper's Section 2.1).
@@ -274,8 +276,7 @@ class Aft {
         continue;
       }
       ++stats_.steps;
-      if (budget_ > 0 && (mesh_.tets.size() - stats_.tets_removed > budget_ ||
-                          stats_.conflict_tests > test_budget_)) {
+      if (budget_ > 0 && over_budget()) {
         stats_.over_budget = true;
         break;
       }
@@ -286,6 +287,16 @@ class Aft {
         ++stats_.visited;
       }
     }
+  }
+
+  /// The work budget (AftOptions::max_tets_per_face and the two rules after it) is spent.
+  bool over_budget() const {
+    if (mesh_.tets.size() - stats_.tets_removed > budget_ || stats_.conflict_tests > test_budget_)
+      return true;
+    if (o_.max_tests_per_step > 0 && static_cast<double>(stats_.conflict_tests) > o_.rate_after_tests &&
+        static_cast<double>(stats_.conflict_tests) > o_.max_tests_per_step * static_cast<double>(stats_.steps))
+      return true;
+    return front_budget_ > 0 && front_.alive() > front_budget_;
   }
 
   /// Takes out every tet with a vertex within `layers` tet layers of the front; with layers = 0
@@ -729,6 +740,7 @@ class Aft {
     s["over_budget"] = stats_.over_budget ? 1 : 0;
     s["stars"] = double(stats_.stars);
     s["leftover_before_repairs"] = double(stats_.left_by_advance);
+    s["max_front"] = double(front_.max_alive());
     s["new_points"] = double(stats_.new_points);
     s["rounds"] = double(stats_.rounds + 1);
     s["steps"] = double(stats_.steps);
@@ -777,6 +789,7 @@ class Aft {
   std::vector<std::pair<std::array<std::uint32_t, 3>, int>> input_boundary_;  ///< in input order
   std::size_t budget_ = 0;       ///< tets at most (0: no budget)
   std::size_t test_budget_ = 0;  ///< conflict tests at most (with budget_)
+  std::size_t front_budget_ = 0;  ///< front faces at most (0: no such limit)
   std::size_t input_points_ = 0;
   std::vector<char> tets_alive_;
   std::vector<std::vector<std::uint32_t>> vertex_tets_;

@@ -80,7 +80,7 @@ class FrontState {
       vertex_faces_[x].push_back(id);
     }
     heap_.push({key(f), id, f.generation});
-    ++alive_;
+    max_alive_ = std::max(max_alive_, ++alive_);
     return id;
   }
 
@@ -125,6 +125,7 @@ class FrontState {
   FaceRec& face(std::uint32_t id) { return faces_[id]; }
   const FaceRec& face(std::uint32_t id) const { return faces_[id]; }
   std::size_t alive() const { return alive_; }
+  std::size_t max_alive() const { return max_alive_; }  ///< the largest the front has been
   std::size_t face_count() const { return faces_.size(); }
   const std::vector<std::uint32_t>& faces_at(std::uint32_t v) const { return vertex_faces_[v]; }
   bool on_front(std::uint32_t v) const { return v < vertex_faces_.size() && !vertex_faces_[v].empty(); }
@@ -161,7 +162,7 @@ class FrontState {
   Point3 lo_;
   double H_;
   double area_class_;
-  std::size_t alive_ = 0;
+  std::size_t alive_ = 0, max_alive_ = 0;
 };
 
 }  // namespace tetfront::aft

@@ -95,6 +95,20 @@ struct AftOptions {
   /// that a cascade of ever smaller tets (inputs whose face sizes differ by 10^4 and more) or a
   /// front that cannot advance ends instead of running on (0: no budget). Deterministic.
   double max_tets_per_face = 200;
+  /// With the budget on, two signs of the same end come earlier:
+  /// - testing without advancing: more than rate_after_tests conflict tests, at more than
+  ///   max_tests_per_step per step on average (0: off). On the corpus the AFT closes, at most
+  ///   90 per step; where it ran over the budget, 130 to 2,900 (cheese 1,060, turbine 206).
+  double max_tests_per_step = 100;
+  double rate_after_tests = 1e7;
+  /// - ever smaller tets: with the coarsening size, a front of more than this many times N_F
+  ///   + 10^4 faces (0: off, the default). Elsewhere on the corpus the front never grew past
+  ///   2.5 N_F; in such cascades it reached 14-120 N_F (dino, femur, hand, mpi). At 4 the AFT
+  ///   stops after 2.1 s instead of 8.1 s on hand and 7.9 s instead of 15.8 s on femur, but mpi's
+  ///   fallback then fails (recovery runs out of rounds on the 10,722-face front it leaves), so
+  ///   it is off. A size function may ask for a finer mesh than the surface, so the test is for
+  ///   the coarsening size only.
+  double max_front_per_face = 0;
   /// Repair cycles when the front is stuck: the tets around the leftover are taken out and the
   /// larger cavity meshed again (0: the plain method, which stops where it is stuck).
   /// Coarsening: a face's h is at least this fraction of the mean h of the front faces that
