@@ -542,7 +542,7 @@ class Aft {
           points_.push_back(pd);
           ++stats_.new_points;
         }
-        add_tet(fid, a, b, c, k.v);
+        add_tet(fid, a, b, c, k.v, &closing_faces_);
         return true;
       }
     }
@@ -602,8 +602,10 @@ class Aft {
     // enter the front. A front face on the same vertices must be the opposite one, the tet's own
     // outward face, which then leaves the front; one oriented as the side means the tet lies
     // outside the region to mesh.
-    for (const auto& s : sides(a, b, c, d)) {
-      const std::uint32_t g = front_.find(s[0], s[1], s[2]);
+    const auto side = sides(a, b, c, d);
+    for (int i = 0; i < 3; ++i) {
+      const auto& s = side[i];
+      const std::uint32_t g = closing_faces_[i] = front_.find(s[0], s[1], s[2]);
       if (g != FrontState::kNone && aft::same_orientation(front_.face(g).v, s[0], s[1], s[2])) {
         ++stats_.rejected_inverted_face;
         return false;
@@ -618,7 +620,7 @@ class Aft {
           return false;
         }
     }
-    if (!front_dihedrals_ok(fid, a, b, c, d, pd)) {
+    if (!front_dihedrals_ok(fid, d, pd, side, closing_faces_)) {
       ++stats_.rejected_front_dihedral;
       return false;
     }
@@ -633,13 +635,13 @@ class Aft {
 
   /// The front check: every new front face must not make a dihedral angle below the threshold,
   /// measured through the region left to mesh, with a front face it meets along an edge.
-  bool front_dihedrals_ok(std::uint32_t fid, std::uint32_t a, std::uint32_t b, std::uint32_t c,
-                          std::uint32_t d, const Point3& pd) {
+  /// `side`: sides(a, b, c, d); `closing`: the front faces on them (kNone where none), which
+  /// this tet takes out of the front.
+  bool front_dihedrals_ok(std::uint32_t fid, std::uint32_t d, const Point3& pd,
+                          const std::array<std::array<std::uint32_t, 3>, 3>& side,
+                          const std::array<std::uint32_t, 3>& closing) {
     // In the closing stage the check would forbid the last tets of small cavities.
     if (o_.min_front_dihedral_deg <= 0 || closing_) return true;
-    const auto side = sides(a, b, c, d);
-    std::array<std::uint32_t, 3> closing;  // front faces that this tet takes out of the front
-    for (int i = 0; i < 3; ++i) closing[i] = front_.find(side[i][0], side[i][1], side[i][2]);
     auto at = [&](std::uint32_t v) -> const Point3& { return v == d ? pd : points_[v]; };
     for (int i = 0; i < 3; ++i) {
       if (closing[i] != FrontState::kNone) continue;  // not a new face
@@ -680,8 +682,10 @@ class Aft {
     return !(wedge_inside && cosang > min_cos_dihedral_);
   }
 
+  /// `closing`: the front faces on the tet's sides as suitable() found them just before, or
+  /// null to look them up here.
   void add_tet(std::uint32_t fid, std::uint32_t a, std::uint32_t b, std::uint32_t c,
-               std::uint32_t d) {
+               std::uint32_t d, const std::array<std::uint32_t, 3>* closing = nullptr) {
     Timer timer(o_.profile, stats_.t_update);
     const std::uint32_t t = static_cast<std::uint32_t>(mesh_.tets.size());
     mesh_.tets.push_back({VertexId(a), VertexId(c), VertexId(b), VertexId(d)});
@@ -689,8 +693,11 @@ class Aft {
     if (vertex_tets_.size() < points_.size()) vertex_tets_.resize(points_.size());
     for (std::uint32_t v : {a, b, c, d}) vertex_tets_[v].push_back(t);
     front_.remove(fid);
-    for (const auto& s : sides(a, b, c, d)) {
-      const std::uint32_t g = front_.find(s[0], s[1], s[2]);
+    const auto side = sides(a, b, c, d);
+    for (int i = 0; i < 3; ++i) {
+      const auto& s = side[i];
+      // Taking out fid or another side's face leaves the ids of the others as they were.
+      const std::uint32_t g = closing ? (*closing)[i] : front_.find(s[0], s[1], s[2]);
       if (g != FrontState::kNone) {
         front_.remove(g);  // checked in suitable(): the tet's outward face, so it closes
       } else {
@@ -796,6 +803,7 @@ class Aft {
   std::vector<std::uint32_t> seen_;  ///< per vertex, the step that last looked at it as a candidate
   std::vector<FaceOctree::Item> near_;  ///< the front faces near the current one (copies)
   std::vector<Candidate> candidates_;
+  std::array<std::uint32_t, 3> closing_faces_{};  ///< suitable()'s front faces on the sides
 };
 
 }  // namespace
