@@ -45,7 +45,7 @@ class FrontState {
   /// area_class > 1: the heap orders faces by classes of areas within that factor and, within
   /// a class, along a Morton curve (see key()); otherwise strictly by area.
   FrontState(std::vector<Point3>& points, const Point3& lo, double H, double area_class)
-      : points_(points), octree_(lo, H, 24, 1), lo_(lo), H_(H), area_class_(area_class) {}
+      : points_(points), octree_(lo, H, 24, 2), lo_(lo), H_(H), area_class_(area_class) {}
 
   std::uint32_t add(std::array<std::uint32_t, 3> v, int label, bool original) {
     std::uint32_t id = static_cast<std::uint32_t>(faces_.size());

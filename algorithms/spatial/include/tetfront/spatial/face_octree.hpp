@@ -19,7 +19,9 @@ class FaceOctree {
   /// The cube [lo, lo + H]^3 must contain every face centre; levels stop at max_level. With
   /// coarser = c > 0 a face is kept c levels above its own (still R <= 2^-n H there): fewer,
   /// fuller nodes, which on large fronts costs fewer cache misses per query than it adds tests
-  /// (measured in the AFT: 30-40% less query time with c = 1 at 32k and 132k faces).
+  /// (measured in the AFT: 30-40% less query time with c = 1 at 32k and 132k faces; with the
+  /// children pruned by the radius bound 2^-c of their size, c = 2 is 6-7% faster per tet
+  /// than c = 1 on cube_u_m53 and m107, c = 3 slower again).
   FaceOctree(const Point3& lo, double H, int max_level = 24, int coarser = 0);
 
   /// `vertices` is carried along and handed back by query_items (so that a caller need not look
