@@ -55,7 +55,8 @@ TEST_P(FaceOctreeQueries, MatchBruteForce) {
       Point3 x{u(rng), u(rng), u(rng)};
       double q = r(rng);
       if (u(rng) < 0.1 && !faces.empty()) {  // a ball that just reaches a face's ball along x
-        const Face& f = faces[static_cast<std::size_t>(u(rng) * double(faces.size())) % faces.size()];
+        const std::size_t i = static_cast<std::size_t>(u(rng) * double(faces.size()));
+        const Face& f = faces[i % faces.size()];
         x = {f.c.x + 0.25, f.c.y, f.c.z};
         q = 0.25 - f.r;
         if (!(q > 0)) q = 0.01;

@@ -85,8 +85,10 @@ class Aft {
       budget_ = static_cast<std::size_t>(o_.max_tets_per_face * static_cast<double>(input_boundary_.size())) + 10000;
     // Conflict tests: some 70 per input face on the cube fronts, 250 on small structured boxes.
     test_budget_ = 10 * budget_ + 10'000'000;
-    if (o_.max_tets_per_face > 0 && o_.max_front_per_face > 0 && o_.size.kind == SizeField::Kind::Coarsening)
-      front_budget_ = static_cast<std::size_t>(o_.max_front_per_face * static_cast<double>(input_boundary_.size())) + 10000;
+    const double n_f = static_cast<double>(input_boundary_.size());
+    if (o_.max_tets_per_face > 0 && o_.max_front_per_face > 0 &&
+        o_.size.kind == SizeField::Kind::Coarsening)
+      front_budget_ = static_cast<std::size_t>(o_.max_front_per_face * n_f) + 10000;
     min_cos_dihedral_ = std::cos(o.min_front_dihedral_deg * std::numbers::pi / 180);
     // rho: the shortest input edge. No new point comes closer than rho to a front point, so the
     // smallest vertex distance never decreases and the method ends (the paper's Section 2.1).
@@ -293,8 +295,9 @@ class Aft {
   bool over_budget() const {
     if (mesh_.tets.size() - stats_.tets_removed > budget_ || stats_.conflict_tests > test_budget_)
       return true;
-    if (o_.max_tests_per_step > 0 && static_cast<double>(stats_.conflict_tests) > o_.rate_after_tests &&
-        static_cast<double>(stats_.conflict_tests) > o_.max_tests_per_step * static_cast<double>(stats_.steps))
+    const double tests = static_cast<double>(stats_.conflict_tests);
+    if (o_.max_tests_per_step > 0 && tests > o_.rate_after_tests &&
+        tests > o_.max_tests_per_step * static_cast<double>(stats_.steps))
       return true;
     return front_budget_ > 0 && front_.alive() > front_budget_;
   }

@@ -2,13 +2,14 @@
 // calls Gmsh, in the peer-mesher plugin (peers.hpp; mesh_gmsh in peers.cpp checks the input and
 // converts the result).
 //
-// Pipeline: check the soup is closed and outward (peers.cpp); initialise Gmsh (no configuration files, so the
-// user's gmshrc cannot change the result); add one discrete surface holding the input's nodes
-// (tags 1..N, in input order) and triangles, a surface loop on it and a volume in the loop
-// (built-in kernel), synchronise, generate(3); read back every node and every 4-node tet; finalise.
-// The output nodes are matched to the input's by their exact coordinates (in our runs Gmsh kept
-// the input's tags, but Mesh.Renumber, on by default, allows it to renumber), tets are oriented
-// with the exact orient3d, and whether the surface was kept is checked, not assumed (common.hpp).
+// Pipeline: check the soup is closed and outward (peers.cpp); initialise Gmsh (no configuration
+// files, so the user's gmshrc cannot change the result); add one discrete surface holding the
+// input's nodes (tags 1..N, in input order) and triangles, a surface loop on it and a volume in the
+// loop (built-in kernel), synchronise, generate(3); read back every node and every 4-node tet;
+// finalise. The output nodes are matched to the input's by their exact coordinates (in our runs
+// Gmsh kept the input's tags, but Mesh.Renumber, on by default, allows it to renumber), tets are
+// oriented with the exact orient3d, and whether the surface was kept is checked, not assumed
+// (common.hpp).
 //
 // Traps:
 // - Gmsh is a process-wide singleton, not reentrant: a mutex serialises the calls, and each call

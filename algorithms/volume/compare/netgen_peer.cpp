@@ -3,12 +3,12 @@
 // (peers.hpp; mesh_netgen in peers.cpp checks the input and the options and converts the
 // result).
 //
-// Pipeline: check the soup is closed and outward (peers.cpp); Ng_Init; a new mesh; the input's points
-// (Ng_AddPoint, 1-based, so point i + 1 is input point i) and triangles (Ng_AddSurfaceElement);
-// Ng_GenerateVolumeMesh with Ng_Meshing_Parameters (maxh from the input's mean edge length unless
-// given); read back the points and tets; Ng_DeleteMesh, Ng_Exit. The output is matched to the
-// input by exact coordinates, tets are oriented with the exact orient3d and whether the surface
-// was kept is checked, not assumed (common.hpp).
+// Pipeline: check the soup is closed and outward (peers.cpp); Ng_Init; a new mesh; the input's
+// points (Ng_AddPoint, 1-based, so point i + 1 is input point i) and triangles
+// (Ng_AddSurfaceElement); Ng_GenerateVolumeMesh with Ng_Meshing_Parameters (maxh from the input's
+// mean edge length unless given); read back the points and tets; Ng_DeleteMesh, Ng_Exit. The output
+// is matched to the input by exact coordinates, tets are oriented with the exact orient3d and
+// whether the surface was kept is checked, not assumed (common.hpp).
 //
 // Traps:
 // - Orientation: nglib takes the surface elements as we have them, outward (its surface
