@@ -74,11 +74,14 @@ template <class Policy>
 class Aft {
  public:
   Aft(const Front& input, const AftOptions& o) : o_(o), points_(input.points), front_(points_, lo(input), span(input), o.heap_area_class) {
+    front_.reserve(input.points.size(), input.triangles.size());
+    input_boundary_.reserve(input.triangles.size());
+    input_index_.reserve(input.triangles.size());
     for (const Triangle& t : input.triangles) {
-      add_face({t.v[0].value, t.v[1].value, t.v[2].value}, t.label, true);
-      input_label_[face_key({t.v[0].value, t.v[1].value, t.v[2].value})] = t.label;
-      for (int i = 0; i < 3; ++i) input_edges_.insert(edge_key(t.v[i].value, t.v[(i + 1) % 3].value));
-      input_boundary_.push_back({{t.v[0].value, t.v[1].value, t.v[2].value}, t.label});
+      const std::array<std::uint32_t, 3> v{t.v[0].value, t.v[1].value, t.v[2].value};
+      add_face(v, t.label, true);
+      input_index_.set(face_key(v), static_cast<std::uint32_t>(input_boundary_.size()));
+      input_boundary_.push_back({v, t.label});
     }
     input_points_ = points_.size();
     if (o_.max_tets_per_face > 0)
@@ -358,8 +361,9 @@ class Aft {
       if (g != FrontState::kNone) {
         front_.remove(g);
       } else {
-        const auto it = input_label_.find(face_key(s));
-        add_face(s, it == input_label_.end() ? 0 : it->second, it != input_label_.end());
+        const std::uint32_t i = input_index_.get(face_key(s));
+        const bool input = i != aft::FaceTable::kNone;
+        add_face(s, input ? input_boundary_[i].second : 0, input);
       }
     }
     tets_alive_[t] = 0;
@@ -390,9 +394,22 @@ class Aft {
     f.scale = shape_scale(f);
   }
 
+  /// Whether ab is an edge of the input. The sorted edge list is made on the first call: most
+  /// fronts never ask (a large unordered_set made up front took 1.5% of cube_u_m107's time).
+  bool is_input_edge(std::uint32_t a, std::uint32_t b) {
+    if (input_edges_.empty()) {
+      input_edges_.reserve(3 * input_boundary_.size());
+      for (const auto& [v, label] : input_boundary_)
+        for (int i = 0; i < 3; ++i) input_edges_.push_back(edge_key(v[i], v[(i + 1) % 3]));
+      std::sort(input_edges_.begin(), input_edges_.end());
+      input_edges_.erase(std::unique(input_edges_.begin(), input_edges_.end()), input_edges_.end());
+    }
+    return std::binary_search(input_edges_.begin(), input_edges_.end(), edge_key(a, b));
+  }
+
   /// The face's threshold scale (AftOptions::shape_scale): below 1 only on input faces and on
   /// faces whose shortest edge is an input edge, whose shape caps the quality of their tets.
-  double shape_scale(const aft::FaceRec& f) const {
+  double shape_scale(const aft::FaceRec& f) {
     if (!(o_.shape_scale > 0)) return 1;
     double l2[3], sum = 0;
     int shortest = 0;
@@ -405,7 +422,7 @@ class Aft {
     const double q_tri = 4 * std::sqrt(3.0) * f.area / sum;
     const double s = o_.shape_scale * q_tri / AftOptions::kShapeReference;
     if (!(s < 1)) return 1;
-    if (!f.original && !input_edges_.count(edge_key(f.v[shortest], f.v[(shortest + 1) % 3]))) return 1;
+    if (!f.original && !is_input_edge(f.v[shortest], f.v[(shortest + 1) % 3])) return 1;
     return std::max(s, 0.0);
   }
 
@@ -794,9 +811,9 @@ class Aft {
   double threshold_ = 0;  ///< the quality this round demands
   double floor_ = 0;      ///< the lowest quality the rounds relax to, and stars accept, now
   bool closing_ = false;            ///< the closing stage: more new-point candidates
-  std::unordered_map<FaceKey, int, FaceKeyHash> input_label_;  ///< input faces by vertex set
-  std::unordered_set<std::uint64_t> input_edges_;  ///< the input's edges (edge_key)
   std::vector<std::pair<std::array<std::uint32_t, 3>, int>> input_boundary_;  ///< in input order
+  aft::FaceTable input_index_;  ///< input faces by vertex set: their index in input_boundary_
+  std::vector<std::uint64_t> input_edges_;  ///< the input's edges (edge_key), sorted; see is_input_edge
   std::size_t budget_ = 0;       ///< tets at most (0: no budget)
   std::size_t test_budget_ = 0;  ///< conflict tests at most (with budget_)
   std::size_t front_budget_ = 0;  ///< front faces at most (0: no such limit)

@@ -16,6 +16,11 @@ class FaceTable {
 
   FaceTable() { slots_.assign(16, Slot{}); }
 
+  /// Room for n entries without growing.
+  void reserve(std::size_t n) {
+    while (2 * n > slots_.size()) grow();
+  }
+
   /// Inserts or replaces the value for key.
   void set(const FaceKey& key, std::uint32_t value) {
     if (2 * (size_ + 1) > slots_.size()) grow();

@@ -47,6 +47,17 @@ class FrontState {
   FrontState(std::vector<Point3>& points, const Point3& lo, double H, double area_class)
       : points_(points), octree_(lo, H, 24, 2), lo_(lo), H_(H), area_class_(area_class) {}
 
+  /// Room for the input: its points and faces (the front then grows with few reallocations).
+  void reserve(std::size_t points, std::size_t faces) {
+    faces_.reserve(faces);
+    by_vertices_.reserve(faces);
+    vertex_faces_.reserve(points + points / 2);
+    vertex_faces_.resize(points);
+    std::vector<HeapItem> room;
+    room.reserve(faces);
+    heap_ = decltype(heap_)(std::greater<HeapItem>(), std::move(room));
+  }
+
   std::uint32_t add(std::array<std::uint32_t, 3> v, int label, bool original) {
     std::uint32_t id = static_cast<std::uint32_t>(faces_.size());
     FaceRec f;
