@@ -96,6 +96,38 @@ TEST(Improve, SmoothingMovesAnInnerPointOffTheFaceItNearlyLiesOn) {
   for (std::size_t i = 0; i + 1 < m.points.size(); ++i) EXPECT_EQ(m.points[i], box.points[i]);
 }
 
+TEST(Improve, FocusPassesWorkOnTheTetsBelowTheirTargetAlone) {
+  const TriangleSoup box = make_box(1);
+  TetMesh start;
+  start.points = box.points;
+  start.points.push_back({0.5, 0.45, 1e-6});  // q_min about 1e-6
+  const VertexId v(start.points.size() - 1);
+  for (const Triangle& t : box.triangles) {
+    start.tets.push_back({t.v[0], t.v[2], t.v[1], v});
+    start.region.push_back(1);
+  }
+  ImproveOptions o;
+  o.flips = o.insert = o.collapse = false;
+  o.max_passes = 0;  // the focus passes alone
+  o.focus_target = 1e-3;
+  TetMesh m = start;
+  ImproveStats st = improve_mesh(m, o);
+  EXPECT_EQ(st.passes, 0);
+  EXPECT_GE(st.focus_passes, 1);
+  EXPECT_GE(st.smoothed, 1u);
+  EXPECT_GT(st.q_after, 0.2);
+  EXPECT_TRUE(certify(m, box).valid);
+  // A focus target below every tet: nothing is worked on.
+  o.focus_target = 1e-8;
+  m = start;
+  st = improve_mesh(m, o);
+  EXPECT_GT(st.q_before, 1e-8);
+  EXPECT_EQ(st.smoothed, 0u);
+  EXPECT_EQ(st.attempts, 0u);
+  EXPECT_EQ(m.points, start.points);
+  EXPECT_DOUBLE_EQ(st.q_after, st.q_before);
+}
+
 TEST(Improve, CollapseRemovesAnInnerPointThatOnlyMakesSlivers) {
   const TriangleSoup box = make_box(1);
   TetMesh m;

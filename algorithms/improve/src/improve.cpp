@@ -46,16 +46,27 @@ class Improver {
   ImproveStats run() {
     ImproveStats st;
     st.q_before = q_min();
+    passes(o_.target, o_.max_passes, true, st.passes, st);
+    // Then the worst tets alone: most of a pass's work is on tets between the two targets,
+    // which do not decide q_min.
+    if (o_.focus_target > 0 && o_.focus_passes > 0)
+      passes(std::min(o_.focus_target, o_.target), o_.focus_passes, false, st.focus_passes, st);
+    return finish(st);
+  }
+
+ private:
+  /// Passes over the tets below `target`, worst first, until one changes nothing.
+  void passes(double target, int max_passes, bool first, int& count, ImproveStats& st) {
     std::vector<std::pair<double, u32>> bad;
-    for (int pass = 0; pass < o_.max_passes; ++pass) {
+    for (int pass = 0; pass < max_passes; ++pass) {
       bad.clear();
       for (u32 t = 0; t < T_.size(); ++t)
-        if (alive_[t] && q_[t] < o_.target) bad.push_back({q_[t], t});
+        if (alive_[t] && q_[t] < target) bad.push_back({q_[t], t});
       std::sort(bad.begin(), bad.end());
-      if (pass == 0) st.bad_before = bad.size();
+      if (first && pass == 0) st.bad_before = bad.size();
       std::size_t changed = 0;
       for (const auto& [q, t] : bad) {
-        if (!alive_[t] || !(q_[t] < o_.target)) continue;
+        if (!alive_[t] || !(q_[t] < target)) continue;
         // A tet tried before, with nothing on its vertices changed since, fails again.
         const Tet& x = T_[t];
         if (tried_[t] && std::max({stamp_[x[0]], stamp_[x[1]], stamp_[x[2]], stamp_[x[3]]}) < tried_[t])
@@ -69,9 +80,12 @@ class Improver {
           tried_[t] = epoch_;
         }
       }
-      st.passes = pass + 1;
+      ++count;
       if (changed == 0) break;
     }
+  }
+
+  ImproveStats& finish(ImproveStats& st) {
     // Back into the mesh: the live tets in the order they were made.
     m_.tets.clear();
     m_.region.clear();
@@ -84,7 +98,6 @@ class Improver {
     return st;
   }
 
- private:
   double q_min() const {
     double q = std::numeric_limits<double>::infinity();
     for (u32 t = 0; t < T_.size(); ++t)

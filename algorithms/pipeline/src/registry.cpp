@@ -112,6 +112,8 @@ DelaunayMeshOptions delaunay_options(const Params& p) {
   o.placement_floor = non_negative(p, "placement_floor", o.placement_floor);
   o.improve_quality = non_negative(p, "improve_quality", o.improve_quality);
   o.improve_passes = int_in(p, "improve_passes", o.improve_passes, 0, 1000);
+  o.improve_focus_quality = non_negative(p, "improve_focus_quality", o.improve_focus_quality);
+  o.improve_focus_passes = int_in(p, "improve_focus_passes", o.improve_focus_passes, 0, 1000);
   o.split_surface = p.get_bool("split_surface", o.split_surface);
   o.whole_first_over_budget = p.get_bool("whole_first_over_budget", o.whole_first_over_budget);
   return o;

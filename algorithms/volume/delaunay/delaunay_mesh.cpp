@@ -41,6 +41,8 @@ void remove_slivers(TetMesh& m, const DelaunayMeshOptions& options, std::map<std
   ImproveOptions io;
   io.target = options.improve_quality;
   io.max_passes = options.improve_passes;
+  io.focus_target = options.improve_focus_quality;
+  io.focus_passes = options.improve_focus_passes;
   const ImproveStats imp = improve_mesh(m, io);
   stats["improve_edge_removals"] = double(imp.edge_removals);
   stats["improve_flips23"] = double(imp.flips23);
@@ -49,6 +51,7 @@ void remove_slivers(TetMesh& m, const DelaunayMeshOptions& options, std::map<std
   stats["improve_inserted"] = double(imp.inserted);
   stats["improve_collapsed"] = double(imp.collapsed);
   stats["improve_passes"] = double(imp.passes);
+  stats["improve_focus_passes"] = double(imp.focus_passes);
   stats["improve_bad_before"] = double(imp.bad_before);
   stats["improve_attempts"] = double(imp.attempts);
   stats["improve_seconds"] = seconds_since(t0);

@@ -2,7 +2,8 @@
 // Delaunay method leaves (four well-spaced points nearly on one plane) are taken out by flips and
 // by moving the vertices inside the domain.
 //
-// improve_mesh works on the tets of quality q_T below `target`, worst first, in passes:
+// improve_mesh works on the tets of quality q_T below `target`, worst first, in passes (and
+// then on those below `focus_target` alone, in more passes):
 //   - edge removal (Shewchuk's n -> 2n-4 flips for an inner edge with n = 3..10 tets around it,
 //     the 3-2 flip at n = 3 and the 4-4 at n = 4): the triangulation of the ring that maximises
 //     the worst new tet, by dynamic programming;
@@ -27,6 +28,9 @@ namespace tetfront {
 struct ImproveOptions {
   double target = 0.05;  ///< tets of q_T below this are worked on
   int max_passes = 24;   ///< passes over them (stops after one that changed nothing)
+  /// Then up to focus_passes more over the tets below focus_target alone (0: none).
+  double focus_target = 1e-3;
+  int focus_passes = 76;
   bool flips = true;     ///< edge removal and 2-3 flips
   bool smooth = true;    ///< moving inner vertices
   bool collapse = true;  ///< inner vertices collapsed onto a neighbour
@@ -41,6 +45,7 @@ struct ImproveStats {
   std::size_t collapsed = 0;  ///< inner vertices removed by collapse
   std::size_t inserted = 0;   ///< new vertices
   int passes = 0;
+  int focus_passes = 0;  ///< passes over the tets below focus_target, after those
   std::size_t bad_before = 0;  ///< tets below the target at the start
   std::size_t attempts = 0;    ///< tets worked on (over all passes)
   double q_before = 0, q_after = 0;  ///< q_min

@@ -51,6 +51,9 @@ struct DelaunayMeshOptions {
   /// (0: none, the paper's method).
   double improve_quality = 0.05;
   int improve_passes = 24;  ///< passes of sliver removal
+  /// Then up to improve_focus_passes more over the tets below improve_focus_quality alone.
+  double improve_focus_quality = 1e-3;
+  int improve_focus_passes = 76;
   /// aft+delaunay: where the cavity the AFT left cannot be meshed with its surface kept, the
   /// cavity grown by one layer of the AFT's tets after another is tried, up to this many, and
   /// then the whole domain (the Delaunay method on the input alone).
