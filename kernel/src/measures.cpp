@@ -42,6 +42,30 @@ double quality(const Point3& a, const Point3& b, const Point3& c, const Point3& 
   return 36.0 * std::sqrt(2.0) * signed_volume(a, b, c, d) / sum;
 }
 
+namespace {
+double cube_of_length(const Point3& p, const Point3& q) {
+  const double l = norm(sub(q, p));
+  return l * l * l;
+}
+}  // namespace
+
+FaceQuality::FaceQuality(const Point3& a, const Point3& b, const Point3& c)
+    : a_(a), b_(b), c_(c), ab3_(cube_of_length(a, b)), ac3_(cube_of_length(a, c)),
+      bc3_(cube_of_length(b, c)) {}
+
+double FaceQuality::at(const Point3& x) const {
+  // quality()'s sum, in its order: ab, ac, ax, bc, bx, cx.
+  double sum = 0;
+  sum += ab3_;
+  sum += ac3_;
+  sum += cube_of_length(a_, x);
+  sum += bc3_;
+  sum += cube_of_length(b_, x);
+  sum += cube_of_length(c_, x);
+  if (sum == 0) return 0;
+  return 36.0 * std::sqrt(2.0) * signed_volume(a_, b_, c_, x) / sum;
+}
+
 double quality_exact_sign(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
   const Sign s = orient3d(a, b, c, d);
   if (s == Sign::Zero) return 0;

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <cstring>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -12,6 +13,29 @@ namespace tetfront {
 namespace {
 
 const Point3 A{1, 1, 1}, B{1, -1, -1}, C{-1, 1, -1}, D{-1, -1, 1};  // regular, edge 2 sqrt 2
+
+TEST(Measures, FaceQualityIsQualityToTheLastBit) {
+  auto rng = test::seeded_rng(0xface);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::uniform_int_distribution<int> e(-30, 30);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double scale = std::ldexp(1.0, e(rng));
+    auto point = [&] { return Point3{scale * u(rng), scale * u(rng), scale * u(rng)}; };
+    const Point3 a = point(), b = point(), c = point();
+    const FaceQuality f(a, b, c);
+    for (int k = 0; k < 8; ++k) {
+      // Anywhere, nearly in the face's plane, and on a corner.
+      const double s = u(rng), t = u(rng), off = std::ldexp(u(rng), -40);
+      const Point3 near{a.x + s * (b.x - a.x) + t * (c.x - a.x) + off * scale,
+                        a.y + s * (b.y - a.y) + t * (c.y - a.y), a.z + s * (b.z - a.z) + t * (c.z - a.z)};
+      for (const Point3& x : {point(), near, a}) {
+        const double want = quality(a, b, c, x), got = f.at(x);
+        ASSERT_EQ(std::memcmp(&want, &got, sizeof want), 0)
+            << "trial " << trial << ": " << want << " vs " << got;
+      }
+    }
+  }
+}
 
 TEST(Measures, RegularTetrahedron) {
   const double v = signed_volume(A, B, C, D);

@@ -703,12 +703,14 @@ class Conformity {
     // (the search only asks whether a point beats the best so far). The face that was the
     // worst last time is tried first: the minimum does not depend on the order.
     std::size_t first = 0;
+    std::vector<FaceQuality> fq;  // quality(f, x) with f's edges measured once
+    fq.reserve(opp.size());
+    for (const auto& f : opp) fq.emplace_back(points_[f[0]], points_[f[1]], points_[f[2]]);
     auto worst = [&](const Point3& x, double floor = -INFINITY) {
       double q = INFINITY;
       for (std::size_t k = 0; k < opp.size(); ++k) {
         const std::size_t i = k == 0 ? first : (k == first ? 0 : k);
-        const auto& f = opp[i];
-        const double qi = quality(points_[f[0]], points_[f[1]], points_[f[2]], x);
+        const double qi = fq[i].at(x);
         if (qi < q) q = qi;
         if (q <= floor) {
           first = i;

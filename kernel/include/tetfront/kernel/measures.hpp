@@ -15,6 +15,19 @@ double signed_volume(const Point3& a, const Point3& b, const Point3& c, const Po
 /// 1 for the regular tetrahedron, 0 for a flat one, negative for an inverted one.
 double quality(const Point3& a, const Point3& b, const Point3& c, const Point3& d);
 
+/// quality(a, b, c, x) for one face abc and many points x, with the face's three edges
+/// measured once: the same operations in the same order, so the value is quality()'s to the
+/// last bit (a search can compare it with the q_T of existing tets).
+class FaceQuality {
+ public:
+  FaceQuality(const Point3& a, const Point3& b, const Point3& c);
+  double at(const Point3& x) const;
+
+ private:
+  Point3 a_, b_, c_;
+  double ab3_, ac3_, bc3_;  ///< the cubes of the face's edge lengths
+};
+
 /// q_T with its sign decided exactly (orient3d): the magnitude is quality()'s, the sign is
 /// the true orientation's, and a flat tetrahedron gives exactly 0. For reports of a mesh, where
 /// a valid flat sliver must not show as inverted because its volume rounded below zero.
