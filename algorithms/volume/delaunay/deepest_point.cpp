@@ -36,6 +36,8 @@ double deepest_point(const std::vector<std::pair<Point3, Point3>>& planes, const
   std::vector<std::size_t> basis(m);
   for (std::size_t r = 0; r < m; ++r) basis[r] = nv + r;
   const double eps = 1e-12;
+  std::vector<std::size_t> nonzero;  // the pivot row's nonzero columns
+  nonzero.reserve(cols);
   for (int it = 0; it < 500; ++it) {
     std::size_t enter = cols;
     for (std::size_t c = 0; c + 1 < cols; ++c)
@@ -53,13 +55,21 @@ double deepest_point(const std::vector<std::pair<Point3, Point3>>& planes, const
           best = ratio, leave = r;
       }
     if (leave == m) break;  // unbounded: cannot happen inside the box
+    // The pivot row is mostly zeros (the slack columns): only its nonzero columns change the
+    // other rows, and leaving the zeros out gives the same values to the last bit (x - f * 0
+    // is x, 0 / pv is 0 up to the zero's sign, and the entries are finite).
     const double pv = at(leave, enter);
-    for (std::size_t c = 0; c < cols; ++c) at(leave, c) /= pv;
+    nonzero.clear();
+    for (std::size_t c = 0; c < cols; ++c)
+      if (at(leave, c) != 0) {
+        at(leave, c) /= pv;
+        nonzero.push_back(c);
+      }
     for (std::size_t r = 0; r <= m; ++r) {
       if (r == leave) continue;
       const double f = at(r, enter);
       if (f == 0) continue;
-      for (std::size_t c = 0; c < cols; ++c) at(r, c) -= f * at(leave, c);
+      for (std::size_t c : nonzero) at(r, c) -= f * at(leave, c);
     }
     basis[leave] = enter;
   }
