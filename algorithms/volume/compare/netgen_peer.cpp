@@ -25,7 +25,6 @@
 //   Do not use Netgen's CMake config (it pulls MPI, Python and METIS); find_library instead.
 
 #include <chrono>
-#include <cmath>
 #include <exception>
 #include <mutex>
 #include <stdexcept>
