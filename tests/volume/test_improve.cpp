@@ -1,7 +1,8 @@
 // Sliver removal (improve.hpp): the flips pick the better of two triangulations of the same
-// polyhedron, smoothing moves an inner point off a face it nearly lies on, and on the Delaunay
-// method's meshes of prisms with needle caps every result still passes the certificate against
-// the input, its q_min never lower, the same twice.
+// polyhedron, smoothing moves an inner point off a face it nearly lies on, the focus passes work
+// on the tets below their own target alone, and on the Delaunay method's meshes of prisms with
+// needle caps every result still passes the certificate against the input, its q_min never
+// lower, the same twice.
 
 #include <gtest/gtest.h>
 
@@ -36,6 +37,20 @@ double q_min(const TetMesh& m) {
 
 /// A bipyramid: apexes a (0) and b (1) on the z axis at +-h, a triangle c d e (2, 3, 4) of
 /// radius 1 around it. Three tets around ab, or two on cde.
+/// The unit box's triangles coned to an inner point 1e-6 above its bottom face: q_min about
+/// 1e-6, the point's smoothing or collapse fixes it.
+TetMesh box_coned_near_its_bottom(const TriangleSoup& box) {
+  TetMesh m;
+  m.points = box.points;
+  m.points.push_back({0.5, 0.45, 1e-6});
+  const VertexId v(m.points.size() - 1);
+  for (const Triangle& t : box.triangles) {  // outward triangles: (t, v) is positive
+    m.tets.push_back({t.v[0], t.v[2], t.v[1], v});
+    m.region.push_back(1);
+  }
+  return m;
+}
+
 struct Bipyramid {
   std::vector<Point3> p;
   explicit Bipyramid(double h) {
@@ -75,14 +90,7 @@ TEST(Improve, FlipsToTheBetterTriangulationOfABipyramid) {
 
 TEST(Improve, SmoothingMovesAnInnerPointOffTheFaceItNearlyLiesOn) {
   const TriangleSoup box = make_box(1);
-  TetMesh m;
-  m.points = box.points;
-  m.points.push_back({0.5, 0.45, 1e-6});  // just above the bottom face
-  const VertexId v(m.points.size() - 1);
-  for (const Triangle& t : box.triangles) {  // outward triangles: (t, v) is positive
-    m.tets.push_back({t.v[0], t.v[2], t.v[1], v});
-    m.region.push_back(1);
-  }
+  TetMesh m = box_coned_near_its_bottom(box);
   ASSERT_TRUE(certify(m, box).valid);
   ImproveOptions o;
   o.flips = o.insert = o.collapse = false;
@@ -98,14 +106,7 @@ TEST(Improve, SmoothingMovesAnInnerPointOffTheFaceItNearlyLiesOn) {
 
 TEST(Improve, FocusPassesWorkOnTheTetsBelowTheirTargetAlone) {
   const TriangleSoup box = make_box(1);
-  TetMesh start;
-  start.points = box.points;
-  start.points.push_back({0.5, 0.45, 1e-6});  // q_min about 1e-6
-  const VertexId v(start.points.size() - 1);
-  for (const Triangle& t : box.triangles) {
-    start.tets.push_back({t.v[0], t.v[2], t.v[1], v});
-    start.region.push_back(1);
-  }
+  const TetMesh start = box_coned_near_its_bottom(box);
   ImproveOptions o;
   o.flips = o.insert = o.collapse = false;
   o.max_passes = 0;  // the focus passes alone
@@ -130,14 +131,8 @@ TEST(Improve, FocusPassesWorkOnTheTetsBelowTheirTargetAlone) {
 
 TEST(Improve, CollapseRemovesAnInnerPointThatOnlyMakesSlivers) {
   const TriangleSoup box = make_box(1);
-  TetMesh m;
-  m.points = box.points;
-  m.points.push_back({0.5, 0.45, 1e-6});
+  TetMesh m = box_coned_near_its_bottom(box);
   const VertexId v(m.points.size() - 1);
-  for (const Triangle& t : box.triangles) {
-    m.tets.push_back({t.v[0], t.v[2], t.v[1], v});
-    m.region.push_back(1);
-  }
   ImproveOptions o;
   o.flips = o.smooth = o.insert = false;
   const ImproveStats st = improve_mesh(m, o);
