@@ -42,28 +42,27 @@ double quality(const Point3& a, const Point3& b, const Point3& c, const Point3& 
   return 36.0 * std::sqrt(2.0) * signed_volume(a, b, c, d) / sum;
 }
 
-namespace {
-double cube_of_length(const Point3& p, const Point3& q) {
+double edge_cube(const Point3& p, const Point3& q) {
   const double l = norm(sub(q, p));
   return l * l * l;
 }
-}  // namespace
+
+double quality_from_cubes(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
+                          const std::array<double, 6>& cubes) {
+  double sum = 0;
+  for (double l3 : cubes) sum += l3;
+  if (sum == 0) return 0;
+  return 36.0 * std::sqrt(2.0) * signed_volume(a, b, c, d) / sum;
+}
 
 FaceQuality::FaceQuality(const Point3& a, const Point3& b, const Point3& c)
-    : a_(a), b_(b), c_(c), ab3_(cube_of_length(a, b)), ac3_(cube_of_length(a, c)),
-      bc3_(cube_of_length(b, c)) {}
+    : a_(a), b_(b), c_(c), ab3_(edge_cube(a, b)), ac3_(edge_cube(a, c)), bc3_(edge_cube(b, c)) {}
 
 double FaceQuality::at(const Point3& x) const {
-  // quality()'s sum, in its order: ab, ac, ax, bc, bx, cx.
-  double sum = 0;
-  sum += ab3_;
-  sum += ac3_;
-  sum += cube_of_length(a_, x);
-  sum += bc3_;
-  sum += cube_of_length(b_, x);
-  sum += cube_of_length(c_, x);
-  if (sum == 0) return 0;
-  return 36.0 * std::sqrt(2.0) * signed_volume(a_, b_, c_, x) / sum;
+  // In quality()'s order: ab, ac, ax, bc, bx, cx.
+  const std::array<double, 6> cubes{ab3_, ac3_, edge_cube(a_, x),
+                                    bc3_, edge_cube(b_, x), edge_cube(c_, x)};
+  return quality_from_cubes(a_, b_, c_, x, cubes);
 }
 
 double quality_exact_sign(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {

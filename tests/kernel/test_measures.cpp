@@ -37,6 +37,30 @@ TEST(Measures, FaceQualityIsQualityToTheLastBit) {
   }
 }
 
+TEST(Measures, QualityFromCubesIsQualityToTheLastBit) {
+  auto rng = test::seeded_rng(0xc0be);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::uniform_int_distribution<int> e(-30, 30);
+  for (int trial = 0; trial < 20000; ++trial) {
+    const double scale = std::ldexp(1.0, e(rng));
+    auto point = [&] { return Point3{scale * u(rng), scale * u(rng), scale * u(rng)}; };
+    const Point3 a = point(), b = point(), c = point();
+    // Anywhere, and nearly in abc's plane (a sliver).
+    const double s = u(rng), t = u(rng), off = std::ldexp(u(rng), -40);
+    const Point3 near{a.x + s * (b.x - a.x) + t * (c.x - a.x) + off * scale,
+                      a.y + s * (b.y - a.y) + t * (c.y - a.y), a.z + s * (b.z - a.z) + t * (c.z - a.z)};
+    const Point3 d = trial % 2 ? point() : near;
+    // Each edge measured either way round: the cube is the same.
+    const bool flip = trial % 3 == 0;
+    auto cube = [&](const Point3& p, const Point3& q) { return flip ? edge_cube(q, p) : edge_cube(p, q); };
+    const double want = quality(a, b, c, d);
+    const double got = quality_from_cubes(
+        a, b, c, d, {cube(a, b), cube(a, c), cube(a, d), cube(b, c), cube(b, d), cube(c, d)});
+    ASSERT_EQ(std::memcmp(&want, &got, sizeof want), 0) << "trial " << trial << ": " << want << " vs " << got;
+  }
+  EXPECT_EQ(quality_from_cubes(A, A, A, A, {0, 0, 0, 0, 0, 0}), 0.0);
+}
+
 TEST(Measures, RegularTetrahedron) {
   const double v = signed_volume(A, B, C, D);
   EXPECT_NEAR(std::fabs(v), 8.0 / 3.0, 1e-14);

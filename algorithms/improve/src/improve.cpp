@@ -12,6 +12,10 @@
 #include <unordered_set>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "tetfront/kernel/measures.hpp"
 #include "tetfront/kernel/predicates.hpp"
 #include "tetfront/mesh/face_key.hpp"
@@ -391,12 +395,26 @@ class Improver {
     }
     // Q[i][j][k]: the worse of the tets (r_i, r_k, r_j, a) and (r_i, r_j, r_k, b), i < j < k,
     // or kWorst when either is not positive.
+    // The edges' cubes are measured once (the ring's, and from it to a and b), so the
+    // n(n-1)(n-2)/3 qualities take no square root.
+    double C[kMaxRing][kMaxRing], A[kMaxRing], B[kMaxRing];
+    for (std::size_t i = 0; i < n; ++i) {
+      A[i] = edge_cube(P_[r[i]], P_[a]);
+      B[i] = edge_cube(P_[r[i]], P_[b]);
+      for (std::size_t j = i + 1; j < n; ++j) C[i][j] = edge_cube(P_[r[i]], P_[r[j]]);
+    }
     double Q[kMaxRing][kMaxRing][kMaxRing];
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = i + 1; j < n; ++j)
         for (std::size_t k = j + 1; k < n; ++k) {
           const Tet ta{r[i], r[k], r[j], a}, tb{r[i], r[j], r[k], b};
-          const double q = std::min(quality_of(ta), quality_of(tb));
+          const Point3 &pi = P_[r[i]], &pj = P_[r[j]], &pk = P_[r[k]];
+          // quality_of(ta) and quality_of(tb), to the last bit.
+          const double qa =
+              quality_from_cubes(pi, pk, pj, P_[a], {C[i][k], C[i][j], A[i], C[j][k], A[k], A[j]});
+          const double qb =
+              quality_from_cubes(pi, pj, pk, P_[b], {C[i][j], C[i][k], B[i], C[j][k], B[j], B[k]});
+          const double q = std::min(qa, qb);
           Q[i][j][k] = q > old && positive(ta) && positive(tb) ? q : kWorst;
         }
     // best[i][j]: the best worst tet over triangulations of the sub-polygon r_i..r_j.
@@ -467,12 +485,6 @@ class Improver {
                              {u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x},
                              lab * lab * lab + lbc * lbc * lbc + lca * lca * lca});
     }
-    auto q_of = [](const FaceData& f, const Point3& y) {
-      const double la = dist(f.a, y), lb = dist(f.b, y), lc = dist(f.c, y);
-      const double sum = f.cubes + la * la * la + lb * lb * lb + lc * lc * lc;
-      const double six_v = f.n.x * (y.x - f.a.x) + f.n.y * (y.y - f.a.y) + f.n.z * (y.z - f.a.z);
-      return sum > 0 ? 6.0 * std::sqrt(2.0) * six_v / sum : 0.0;
-    };
     std::size_t first = 0;  // the face that was worst last time, tried first
     // Each face's quality at the last point evaluated in full: a full evaluation beats the
     // best so far, so the search moves there, and more() then reads the qualities at x here
@@ -484,12 +496,27 @@ class Improver {
     Point3 q_at_point{};
     auto worst = [&](const Point3& y, double floor) {
       double q = INFINITY;
-      for (std::size_t k = 0; k < nf; ++k) {
-        const std::size_t i = k == 0 ? first : (k == first ? 0 : k);
-        q_try_[i] = q_of(faces_data_[i], y);
+      // Two faces at a time (q_of2 gives q_of's bits), checked in the same order as one by
+      // one: the search is bound by the square roots and the division, and SSE2 does two.
+      auto order = [&](std::size_t k) { return k == 0 ? first : (k == first ? 0 : k); };
+      for (std::size_t k = 0; k < nf; k += 2) {
+        const std::size_t i = order(k);
+        if (k + 1 < nf) {
+          const std::size_t j = order(k + 1);
+          q_of2(faces_data_[i], faces_data_[j], y, q_try_[i], q_try_[j]);
+        } else {
+          q_try_[i] = q_of(faces_data_[i], y);
+        }
         q = std::min(q, q_try_[i]);
         if (q <= floor) {
           first = i;
+          return q;
+        }
+        if (k + 1 == nf) break;
+        const std::size_t j = order(k + 1);
+        q = std::min(q, q_try_[j]);
+        if (q <= floor) {
+          first = j;
           return q;
         }
       }
@@ -583,6 +610,45 @@ class Improver {
     Point3 a, b, c, n;
     double cubes;
   };
+  /// The quality of (a, b, c, y) from a face's data: 36 sqrt 2 V / sum l^3 as quality() has it
+  /// (the face's own edges summed first), 0 where the sum is not positive.
+  static double q_of(const FaceData& f, const Point3& y) {
+    const double la = dist(f.a, y), lb = dist(f.b, y), lc = dist(f.c, y);
+    const double sum = f.cubes + la * la * la + lb * lb * lb + lc * lc * lc;
+    const double six_v = f.n.x * (y.x - f.a.x) + f.n.y * (y.y - f.a.y) + f.n.z * (y.z - f.a.z);
+    return sum > 0 ? 6.0 * std::sqrt(2.0) * six_v / sum : 0.0;
+  }
+  /// q_of for two faces at once, in SSE2's two lanes: the same operations in the same order,
+  /// each correctly rounded, so each value is q_of's to the last bit.
+  static void q_of2(const FaceData& f, const FaceData& g, const Point3& y, double& qf, double& qg) {
+#if !defined(__SSE2__)
+    qf = q_of(f, y);
+    qg = q_of(g, y);
+#else
+    auto pair = [](double lo, double hi) { return _mm_set_pd(hi, lo); };
+    const __m128d yx = _mm_set1_pd(y.x), yy = _mm_set1_pd(y.y), yz = _mm_set1_pd(y.z);
+    auto len = [&](__m128d px, __m128d py, __m128d pz) {
+      const __m128d dx = _mm_sub_pd(px, yx), dy = _mm_sub_pd(py, yy), dz = _mm_sub_pd(pz, yz);
+      const __m128d s =
+          _mm_add_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)), _mm_mul_pd(dz, dz));
+      const __m128d l = _mm_sqrt_pd(s);
+      return _mm_mul_pd(_mm_mul_pd(l, l), l);
+    };
+    const __m128d ax = pair(f.a.x, g.a.x), ay = pair(f.a.y, g.a.y), az = pair(f.a.z, g.a.z);
+    const __m128d la3 = len(ax, ay, az);
+    const __m128d lb3 = len(pair(f.b.x, g.b.x), pair(f.b.y, g.b.y), pair(f.b.z, g.b.z));
+    const __m128d lc3 = len(pair(f.c.x, g.c.x), pair(f.c.y, g.c.y), pair(f.c.z, g.c.z));
+    const __m128d sum = _mm_add_pd(_mm_add_pd(_mm_add_pd(pair(f.cubes, g.cubes), la3), lb3), lc3);
+    const __m128d six_v =
+        _mm_add_pd(_mm_add_pd(_mm_mul_pd(pair(f.n.x, g.n.x), _mm_sub_pd(yx, ax)),
+                              _mm_mul_pd(pair(f.n.y, g.n.y), _mm_sub_pd(yy, ay))),
+                   _mm_mul_pd(pair(f.n.z, g.n.z), _mm_sub_pd(yz, az)));
+    const __m128d q = _mm_div_pd(_mm_mul_pd(_mm_set1_pd(6.0 * std::sqrt(2.0)), six_v), sum);
+    const __m128d r = _mm_and_pd(_mm_cmpgt_pd(sum, _mm_setzero_pd()), q);
+    qf = _mm_cvtsd_f64(r);
+    qg = _mm_cvtsd_f64(_mm_unpackhi_pd(r, r));
+#endif
+  }
   std::vector<FaceData> faces_data_;  // search()'s scratch
   std::vector<double> q_try_, q_at_;  // search()'s qualities per face (see worst there)
   // Change stamps: epoch_ counts attempts and changes; stamp_ per vertex, the epoch of the last

@@ -15,6 +15,15 @@ double signed_volume(const Point3& a, const Point3& b, const Point3& c, const Po
 /// 1 for the regular tetrahedron, 0 for a flat one, negative for an inverted one.
 double quality(const Point3& a, const Point3& b, const Point3& c, const Point3& d);
 
+/// The cube of |q - p|, as quality() measures an edge (the same in either direction).
+double edge_cube(const Point3& p, const Point3& q);
+
+/// quality(a, b, c, d) from its six edge cubes (edge_cube of ab, ac, ad, bc, bd, cd, in that
+/// order), summed as quality() sums them: the value is quality()'s to the last bit. For
+/// callers that rate many tets over a few points, such as the triangulations of an edge's ring.
+double quality_from_cubes(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
+                          const std::array<double, 6>& cubes);
+
 /// quality(a, b, c, x) for one face abc and many points x, with the face's three edges
 /// measured once: the same operations in the same order, so the value is quality()'s to the
 /// last bit (a search can compare it with the q_T of existing tets).
