@@ -14,8 +14,14 @@ void write_file_atomically(const std::filesystem::path& file,
   const fs::path dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
   // Unique per process and call: the pid and a counter.
   static thread_local unsigned counter = 0;
-  const fs::path tmp = dir / ("." + file.filename().string() + ".tmp." +
-                              std::to_string(::getpid()) + "." + std::to_string(counter++));
+  // Appended to one string: `"." + string&&` trips GCC 12's false -Wrestrict (bug 105651).
+  std::string name = ".";
+  name += file.filename().string();
+  name += ".tmp.";
+  name += std::to_string(::getpid());
+  name += '.';
+  name += std::to_string(counter++);
+  const fs::path tmp = dir / name;
   try {
     {
       std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
