@@ -14,6 +14,7 @@ add_executable(mesh_tests
   mesh/test_io.cpp
   mesh/test_surface_check.cpp
   mesh/test_certificate.cpp
+  mesh/test_atomic_file.cpp
 )
 target_include_directories(mesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mesh_tests PRIVATE tetfront_mesh tetfront_surface tetfront_kernel CGAL::CGAL GTest::gtest_main)
