@@ -109,7 +109,7 @@ TEST(DelaunayMesh, FanPrismsKeepTheirSurface) {
 // when the points are moved wherever valid at once (placement_floor = 0). At the default floor
 // the points with room go first and neither is needed, and the worst tet before sliver removal
 // is better by orders of magnitude (three asked for here; 3.6e-15 -> 3.7e-9 with the floors
-// 1e-3 and 1e-7 only).
+// 1e-3 and 1e-7 only). Sliver removal, collapse first, then brings both near 5e-3.
 TEST(DelaunayMesh, LastResortsAndPlacementFloor) {
   const TriangleSoup s = test::fan_prism(20, 2.0, 1, 0.4);
   DelaunayMeshOptions at_once;
@@ -123,7 +123,7 @@ TEST(DelaunayMesh, LastResortsAndPlacementFloor) {
   EXPECT_EQ(r.stats.at("steiner_collapsed"), 0);
   EXPECT_EQ(r.stats.at("steiner_stars_remeshed"), 0);
   EXPECT_GT(r.stats.at("q_min_before_improve"), 1e3 * r0.stats.at("q_min_before_improve"));
-  EXPECT_GT(quality_report(r.mesh).q_min, quality_report(r0.mesh).q_min);
+  EXPECT_GT(quality_report(r.mesh).q_min, 1e-3);
 }
 
 // A prism over 32 random points on the circle (tests/data/volume/random_prism_32.off; needles

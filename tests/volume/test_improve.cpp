@@ -144,6 +144,27 @@ TEST(Improve, CollapseRemovesAnInnerPointThatOnlyMakesSlivers) {
   EXPECT_TRUE(c.valid) << (c.problems.empty() ? "" : c.problems.front());
 }
 
+TEST(Improve, AnInnerPointThatOnlyMakesSliversIsCollapsedBeforeAnythingElseIsTried) {
+  // With every operation on, the worst tet's inner vertex goes first. Smoothing would move it
+  // to the centre (0.43), but in a large mesh a point moved a little each pass keeps its place:
+  // the point in a sharp wedge, next to the surface, that caps q_min (hand: 5e-6, collapsed 2e-3).
+  const TriangleSoup box = make_box(1);
+  TetMesh m = box_coned_near_its_bottom(box);
+  const VertexId v(m.points.size() - 1);
+  ImproveOptions o;
+  o.max_passes = 1;
+  o.focus_passes = 0;
+  const ImproveStats st = improve_mesh(m, o);
+  EXPECT_EQ(st.collapsed, 1u);
+  EXPECT_EQ(st.smoothed, 0u);
+  EXPECT_EQ(st.edge_removals + st.flips23, 0u);
+  EXPECT_GT(st.q_after, 0.1);
+  for (const auto& t : m.tets)
+    for (VertexId x : t) EXPECT_NE(x, v);
+  const Certificate c = certify(m, box);
+  EXPECT_TRUE(c.valid) << (c.problems.empty() ? "" : c.problems.front());
+}
+
 TEST(Improve, DelaunayMeshesOfNeedlePrismsStayCertifiedAndGetNoWorse) {
   DelaunayMeshOptions raw;
   raw.improve_quality = 0;

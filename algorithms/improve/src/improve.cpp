@@ -158,6 +158,16 @@ class Improver {
 
   bool improve(u32 t, ImproveStats& st) {
     const Tet x = T_[t];
+    // Collapse first. A vertex that smoothing or a flip could help a little each pass would keep
+    // its place, and the inner points in a sharp wedge next to the surface cap q_min (hand:
+    // 5e-6 with smoothing first, 1.8e-3 with collapse first; on the corpus, q_min >= 1e-4 on 78
+    // models of 84, against 70).
+    if (o_.collapse)
+      for (u32 v : x)
+        if (!fixed_[v] && collapse(v)) {
+          ++st.collapsed;
+          return true;
+        }
     if (o_.flips) {
       for (int i = 0; i < 4; ++i)
         for (int j = i + 1; j < 4; ++j)
@@ -172,12 +182,6 @@ class Improver {
       for (u32 v : x)
         if (!fixed_[v] && smooth(v)) {
           ++st.smoothed;
-          return true;
-        }
-    if (o_.collapse)
-      for (u32 v : x)
-        if (!fixed_[v] && alive_[t] && collapse(v)) {
-          ++st.collapsed;
           return true;
         }
     // Insertion is tried once per tet: it rarely succeeds and costs two searches.

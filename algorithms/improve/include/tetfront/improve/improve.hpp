@@ -3,14 +3,15 @@
 // by moving the vertices inside the domain.
 //
 // improve_mesh works on the tets of quality q_T below `target`, worst first, in passes (and
-// then on those below `focus_target` alone, in more passes):
+// then on those below `focus_target` alone, in more passes), trying on each, in this order:
+//   - edge collapse: a vertex on no boundary face removed, its tets joined to a neighbour
+//     (first: an inner point that smoothing moves a little each pass would stay);
 //   - edge removal (Shewchuk's n -> 2n-4 flips for an inner edge with n = 3..10 tets around it,
 //     the 3-2 flip at n = 3 and the 4-4 at n = 4): the triangulation of the ring that maximises
 //     the worst new tet, by dynamic programming;
 //   - the 2-3 flip of an inner face;
 //   - smoothing: a vertex on no boundary face moved to where the worst tet on it is best (a
 //     pattern search);
-//   - edge collapse: a vertex on no boundary face removed, its tets joined to a neighbour;
 //   - vertex insertion: the tet and its neighbours (one layer, then two) replaced by the cones
 //     from a new point, placed by the same search, to their boundary.
 // A change is made only when every new tet is positive under the exact orient3d and the worst
