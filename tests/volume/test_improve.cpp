@@ -163,6 +163,13 @@ TEST(Improve, AnInnerPointThatOnlyMakesSliversIsCollapsedBeforeAnythingElseIsTri
     for (VertexId x : t) EXPECT_NE(x, v);
   const Certificate c = certify(m, box);
   EXPECT_TRUE(c.valid) << (c.problems.empty() ? "" : c.problems.front());
+  // collapse_first = 0: collapse comes last, after the flips and smoothing, which act first.
+  m = box_coned_near_its_bottom(box);
+  o.collapse_first = 0;
+  const ImproveStats last = improve_mesh(m, o);
+  EXPECT_EQ(last.collapsed, 0u);
+  EXPECT_GE(last.smoothed + last.edge_removals + last.flips23, 1u);
+  EXPECT_TRUE(certify(m, box).valid);
 }
 
 TEST(Improve, DelaunayMeshesOfNeedlePrismsStayCertifiedAndGetNoWorse) {

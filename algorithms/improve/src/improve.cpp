@@ -158,11 +158,12 @@ class Improver {
 
   bool improve(u32 t, ImproveStats& st) {
     const Tet x = T_[t];
-    // Collapse first. A vertex that smoothing or a flip could help a little each pass would keep
-    // its place, and the inner points in a sharp wedge next to the surface cap q_min (hand:
-    // 5e-6 with smoothing first, 1.8e-3 with collapse first; on the corpus, q_min >= 1e-4 on 78
-    // models of 84, against 70).
-    if (o_.collapse)
+    // Collapse first (on the tets below collapse_first). A vertex that smoothing or a flip
+    // could help a little each pass would keep its place, and the inner points in a sharp
+    // wedge next to the surface cap q_min (hand: 5e-6 with smoothing first, 1.8e-3 with
+    // collapse first; on the corpus, q_min >= 1e-4 on 78 models of 84, against 70).
+    const bool collapse_first = q_[t] < o_.collapse_first;
+    if (o_.collapse && collapse_first)
       for (u32 v : x)
         if (!fixed_[v] && collapse(v)) {
           ++st.collapsed;
@@ -182,6 +183,12 @@ class Improver {
       for (u32 v : x)
         if (!fixed_[v] && smooth(v)) {
           ++st.smoothed;
+          return true;
+        }
+    if (o_.collapse && !collapse_first)
+      for (u32 v : x)
+        if (!fixed_[v] && alive_[t] && collapse(v)) {
+          ++st.collapsed;
           return true;
         }
     // Insertion is tried once per tet: it rarely succeeds and costs two searches.

@@ -114,6 +114,7 @@ DelaunayMeshOptions delaunay_options(const Params& p) {
   o.improve_passes = int_in(p, "improve_passes", o.improve_passes, 0, 1000);
   o.improve_focus_quality = non_negative(p, "improve_focus_quality", o.improve_focus_quality);
   o.improve_focus_passes = int_in(p, "improve_focus_passes", o.improve_focus_passes, 0, 1000);
+  o.improve_collapse_first = non_negative(p, "improve_collapse_first", o.improve_collapse_first);
   o.split_surface = p.get_bool("split_surface", o.split_surface);
   o.whole_first_over_budget = p.get_bool("whole_first_over_budget", o.whole_first_over_budget);
   return o;

@@ -43,6 +43,7 @@ void remove_slivers(TetMesh& m, const DelaunayMeshOptions& options, std::map<std
   io.max_passes = options.improve_passes;
   io.focus_target = options.improve_focus_quality;
   io.focus_passes = options.improve_focus_passes;
+  io.collapse_first = options.improve_collapse_first;
   const ImproveStats imp = improve_mesh(m, io);
   stats["improve_edge_removals"] = double(imp.edge_removals);
   stats["improve_flips23"] = double(imp.flips23);

@@ -5,7 +5,8 @@
 // improve_mesh works on the tets of quality q_T below `target`, worst first, in passes (and
 // then on those below `focus_target` alone, in more passes), trying on each, in this order:
 //   - edge collapse: a vertex on no boundary face removed, its tets joined to a neighbour
-//     (first: an inner point that smoothing moves a little each pass would stay);
+//     (first: an inner point that smoothing moves a little each pass would stay; on tets of
+//     q_T at least `collapse_first`, after smoothing instead);
 //   - edge removal (Shewchuk's n -> 2n-4 flips for an inner edge with n = 3..10 tets around it,
 //     the 3-2 flip at n = 3 and the 4-4 at n = 4): the triangulation of the ring that maximises
 //     the worst new tet, by dynamic programming;
@@ -35,6 +36,10 @@ struct ImproveOptions {
   bool flips = true;     ///< edge removal and 2-3 flips
   bool smooth = true;    ///< moving inner vertices
   bool collapse = true;  ///< inner vertices collapsed onto a neighbour
+  /// Collapse is tried first on the tets below this quality, after smoothing on the others. At
+  /// 1 (first everywhere) a mesh keeps fewer of its inner points: on the corpus 2.05 million
+  /// tets instead of 3.0, q_min >= 1e-4 on 78 models (75 at 1e-2, 70 at 0: collapse last).
+  double collapse_first = 1;
   bool insert = true;    ///< new inner vertices
 };
 

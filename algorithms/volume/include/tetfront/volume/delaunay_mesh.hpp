@@ -54,6 +54,9 @@ struct DelaunayMeshOptions {
   /// Then up to improve_focus_passes more over the tets below improve_focus_quality alone.
   double improve_focus_quality = 1e-3;
   int improve_focus_passes = 76;
+  /// Sliver removal tries collapse first on the tets below this (ImproveOptions::collapse_first;
+  /// 0: collapse last, as before bae51a2, keeping more inner points).
+  double improve_collapse_first = 1;
   /// aft+delaunay: where the cavity the AFT left cannot be meshed with its surface kept, the
   /// cavity grown by one layer of the AFT's tets after another is tried, up to this many, and
   /// then the whole domain (the Delaunay method on the input alone).
