@@ -1,6 +1,8 @@
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <numbers>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -14,21 +16,31 @@ namespace {
 
 const Point3 A{1, 1, 1}, B{1, -1, -1}, C{-1, 1, -1}, D{-1, -1, 1};  // regular, edge 2 sqrt 2
 
+// Random points at a random scale (2^-30 to 2^30), and points nearly in a triangle's plane.
+struct ScaledPoints {
+  explicit ScaledPoints(std::uint64_t salt) : rng(test::seeded_rng(salt)) {}
+  void rescale() { scale = std::ldexp(1.0, e(rng)); }
+  Point3 point() { return {scale * u(rng), scale * u(rng), scale * u(rng)}; }
+  Point3 near(const Point3& a, const Point3& b, const Point3& c) {
+    const double s = u(rng), t = u(rng), off = std::ldexp(u(rng), -40);
+    return {a.x + s * (b.x - a.x) + t * (c.x - a.x) + off * scale,
+            a.y + s * (b.y - a.y) + t * (c.y - a.y), a.z + s * (b.z - a.z) + t * (c.z - a.z)};
+  }
+  std::mt19937_64 rng;
+  std::uniform_real_distribution<double> u{-1, 1};
+  std::uniform_int_distribution<int> e{-30, 30};
+  double scale = 1;
+};
+
 TEST(Measures, FaceQualityIsQualityToTheLastBit) {
-  auto rng = test::seeded_rng(0xface);
-  std::uniform_real_distribution<double> u(-1, 1);
-  std::uniform_int_distribution<int> e(-30, 30);
+  ScaledPoints r(0xface);
   for (int trial = 0; trial < 2000; ++trial) {
-    const double scale = std::ldexp(1.0, e(rng));
-    auto point = [&] { return Point3{scale * u(rng), scale * u(rng), scale * u(rng)}; };
-    const Point3 a = point(), b = point(), c = point();
+    r.rescale();
+    const Point3 a = r.point(), b = r.point(), c = r.point();
     const FaceQuality f(a, b, c);
     for (int k = 0; k < 8; ++k) {
       // Anywhere, nearly in the face's plane, and on a corner.
-      const double s = u(rng), t = u(rng), off = std::ldexp(u(rng), -40);
-      const Point3 near{a.x + s * (b.x - a.x) + t * (c.x - a.x) + off * scale,
-                        a.y + s * (b.y - a.y) + t * (c.y - a.y), a.z + s * (b.z - a.z) + t * (c.z - a.z)};
-      for (const Point3& x : {point(), near, a}) {
+      for (const Point3& x : {r.point(), r.near(a, b, c), a}) {
         const double want = quality(a, b, c, x), got = f.at(x);
         ASSERT_EQ(std::memcmp(&want, &got, sizeof want), 0)
             << "trial " << trial << ": " << want << " vs " << got;
@@ -38,25 +50,20 @@ TEST(Measures, FaceQualityIsQualityToTheLastBit) {
 }
 
 TEST(Measures, QualityFromCubesIsQualityToTheLastBit) {
-  auto rng = test::seeded_rng(0xc0be);
-  std::uniform_real_distribution<double> u(-1, 1);
-  std::uniform_int_distribution<int> e(-30, 30);
+  ScaledPoints r(0xc0be);
   for (int trial = 0; trial < 20000; ++trial) {
-    const double scale = std::ldexp(1.0, e(rng));
-    auto point = [&] { return Point3{scale * u(rng), scale * u(rng), scale * u(rng)}; };
-    const Point3 a = point(), b = point(), c = point();
+    r.rescale();
+    const Point3 a = r.point(), b = r.point(), c = r.point();
     // Anywhere, and nearly in abc's plane (a sliver).
-    const double s = u(rng), t = u(rng), off = std::ldexp(u(rng), -40);
-    const Point3 near{a.x + s * (b.x - a.x) + t * (c.x - a.x) + off * scale,
-                      a.y + s * (b.y - a.y) + t * (c.y - a.y), a.z + s * (b.z - a.z) + t * (c.z - a.z)};
-    const Point3 d = trial % 2 ? point() : near;
+    const Point3 d = trial % 2 ? r.point() : r.near(a, b, c);
     // Each edge measured either way round: the cube is the same.
     const bool flip = trial % 3 == 0;
     auto cube = [&](const Point3& p, const Point3& q) { return flip ? edge_cube(q, p) : edge_cube(p, q); };
     const double want = quality(a, b, c, d);
     const double got = quality_from_cubes(
         a, b, c, d, {cube(a, b), cube(a, c), cube(a, d), cube(b, c), cube(b, d), cube(c, d)});
-    ASSERT_EQ(std::memcmp(&want, &got, sizeof want), 0) << "trial " << trial << ": " << want << " vs " << got;
+    ASSERT_EQ(std::memcmp(&want, &got, sizeof want), 0)
+        << "trial " << trial << ": " << want << " vs " << got;
   }
   EXPECT_EQ(quality_from_cubes(A, A, A, A, {0, 0, 0, 0, 0, 0}), 0.0);
 }
