@@ -162,13 +162,17 @@ class Improver {
     // could help a little each pass would keep its place, and the inner points in a sharp
     // wedge next to the surface cap q_min (hand: 5e-6 with smoothing first, 1.8e-3 with
     // collapse first; on the corpus, q_min >= 1e-4 on 78 models of 84, against 70).
-    const bool collapse_first = q_[t] < o_.collapse_first;
-    if (o_.collapse && collapse_first)
+    // (A failed operation changes nothing, so t is alive at each step.)
+    auto collapse_one = [&] {
       for (u32 v : x)
         if (!fixed_[v] && collapse(v)) {
           ++st.collapsed;
           return true;
         }
+      return false;
+    };
+    const bool collapse_first = q_[t] < o_.collapse_first;
+    if (o_.collapse && collapse_first && collapse_one()) return true;
     if (o_.flips) {
       for (int i = 0; i < 4; ++i)
         for (int j = i + 1; j < 4; ++j)
@@ -185,12 +189,7 @@ class Improver {
           ++st.smoothed;
           return true;
         }
-    if (o_.collapse && !collapse_first)
-      for (u32 v : x)
-        if (!fixed_[v] && alive_[t] && collapse(v)) {
-          ++st.collapsed;
-          return true;
-        }
+    if (o_.collapse && !collapse_first && collapse_one()) return true;
     // Insertion is tried once per tet: it rarely succeeds and costs two searches.
     if (o_.insert && !insert_tried_[t] && (insert_tried_[t] = 1, insert_point(t))) {
       ++st.inserted;
