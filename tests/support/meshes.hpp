@@ -1,6 +1,7 @@
 // Meshes with known answers for tests: the Kuhn triangulation of the unit cube grid, the
 // Schönhardt polyhedron (no triangulation without Steiner points), and prisms with fan caps
-// (needle triangles meeting at one vertex, as in CAD exports of cylinders).
+// (needle triangles meeting at one vertex, as in CAD exports of cylinders), and a box with flat
+// cap triangles on one bottom edge.
 #pragma once
 
 #include <algorithm>
@@ -122,6 +123,43 @@ inline TriangleSoup random_fan_prism(int n, double h, unsigned seed) {
   for (int k = 0; k < n; ++k) angle.push_back(2 * 3.141592653589793 * (g() / 4294967296.0));
   std::sort(angle.begin(), angle.end());
   return prism_over_angles(angle, h, 1.0);
+}
+
+/// The box [0,1] x [0,1] x [0,h] whose bottom edge y = 0 is cut into n (even) segments, each the
+/// long edge of a cap triangle (its third vertex d above the segment's midpoint, in the bottom):
+/// needles of height d that no tet can make good, the best apex far above them. Outward, closed.
+inline TriangleSoup capped_box(double h, double d, int n) {
+  TriangleSoup s;
+  auto point = [&](double x, double y, double z) {
+    s.points.push_back({x, y, z});
+    return static_cast<int>(s.points.size()) - 1;
+  };
+  auto tri = [&](int a, int b, int c) { s.triangles.push_back({{VertexId(a), VertexId(b), VertexId(c)}, 1}); };
+  std::vector<int> a, m, ta;
+  for (int i = 0; i <= n; ++i) a.push_back(point(double(i) / n, 0, 0));
+  for (int i = 0; i < n; ++i) m.push_back(point((i + 0.5) / n, d, 0));
+  const int c = point(1, 1, 0), e = point(0, 1, 0);
+  for (int i = 0; i <= n; ++i) ta.push_back(point(double(i) / n, 0, h));
+  const int tc = point(1, 1, h), te = point(0, 1, h);
+  // The bottom (outward -z): the caps, then the chain a0 m0 a1 ... an fanned to e and to c.
+  std::vector<int> chain{a[0]};
+  for (int i = 0; i < n; ++i) {
+    tri(a[i], m[i], a[i + 1]);
+    chain.push_back(m[i]);
+    chain.push_back(a[i + 1]);
+  }
+  for (int k = 0; k + 1 < static_cast<int>(chain.size()); ++k) tri(chain[k + 1], chain[k], k < n ? e : c);
+  tri(e, c, chain[n]);
+  for (int i = 0; i < n; ++i) tri(ta[i], ta[i + 1], i < n / 2 ? te : tc);
+  tri(ta[n / 2], tc, te);
+  for (int i = 0; i < n; ++i) {
+    tri(a[i], a[i + 1], ta[i + 1]);
+    tri(a[i], ta[i + 1], ta[i]);
+  }
+  tri(a[n], c, tc), tri(a[n], tc, ta[n]);
+  tri(c, e, te), tri(c, te, tc);
+  tri(e, a[0], ta[0]), tri(e, ta[0], te);
+  return s;
 }
 
 }  // namespace tetfront::test

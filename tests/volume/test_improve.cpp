@@ -2,7 +2,8 @@
 // polyhedron, smoothing moves an inner point off a face it nearly lies on, the focus passes work
 // on the tets below their own target alone, and on the Delaunay method's meshes of prisms with
 // needle caps every result still passes the certificate against the input, its q_min never
-// lower, the same twice.
+// lower, the same twice; and the worst tet on a flat boundary triangle gets near that triangle's
+// bound.
 
 #include <gtest/gtest.h>
 
@@ -203,6 +204,32 @@ TEST(Improve, TheDelaunayMethodReportsItsQualityBeforeAndAfter) {
   EXPECT_TRUE(certify(r.mesh, s).valid);
   ASSERT_TRUE(r.stats.count("q_min_before_improve"));
   EXPECT_GE(quality_report(r.mesh).q_min, r.stats.at("q_min_before_improve"));
+}
+
+// A tet on a flat boundary triangle is capped by the triangle's shape, its best apex far above
+// it; an inner point held low there by its other tets cannot be smoothed up, and the insertion
+// in its one or two layers of neighbours has no room either. The insertion above the face grows
+// its cavity to what the point towards that best apex must see (here 0.995 of the bound; 0.69
+// before, with the layers alone).
+TEST(Improve, AWorstTetOnAFlatBoundaryTriangleGetsAnApexAboveIt) {
+  for (double d : {0.002, 0.0005}) {
+    const int n = 8;
+    const TriangleSoup s = test::capped_box(0.3, d, n);
+    const VolumeResult r = mesh_delaunay(s);
+    ASSERT_TRUE(r.surface_kept) << d;
+    const Certificate c = certify(r.mesh, s);
+    EXPECT_TRUE(c.valid) << d << ": " << (c.problems.empty() ? "" : c.problems.front());
+    // The best any tet on a cap can be: a grid over the apexes above it (the caps are alike).
+    const Point3 a{0, 0, 0}, b{1.0 / n, 0, 0}, m{0.5 / n, d, 0};
+    double bound = 0;
+    for (int i = 0; i <= 50; ++i)
+      for (int j = 0; j <= 80; ++j)
+        for (int k = 1; k <= 80; ++k) {
+          const Point3 x{i / (50.0 * n), -0.1 + j * 0.0025, k * 0.0025};
+          bound = std::max(bound, std::fabs(quality(a, b, m, x)));
+        }
+    EXPECT_GT(quality_report(r.mesh).q_min, 0.9 * bound) << d;
+  }
 }
 
 }  // namespace

@@ -285,7 +285,82 @@ class Improver {
         }
       if (try_insert(C)) return true;
     }
+    for (int i = 0; i < 4; ++i)
+      if (across(t, i) == kNone && insert_above(t, i)) return true;
     return false;
+  }
+  /// Vertex insertion above boundary face i of t. A tet on a boundary face is capped by the
+  /// face's shape, and a flat face's best apex is far from it (triceratops: 3.7e-6 at a height
+  /// of 0.17, where t's apex sat at 0.0074, held there by its other tets). The new point goes
+  /// from t's apex towards that best place (all the way, then half, ... 1/16 of it, where the
+  /// domain is thin), the cavity is the tets it must see all faces of (grown from t across those
+  /// it does not see, within its region, up to 64 tets), and the cavity's inner vertices go.
+  /// The first place that beats the cavity's worst tet is taken.
+  bool insert_above(u32 t, int i) {
+    const Tet& x = T_[t];
+    const auto& l = kTetFaces[i];
+    const std::vector<std::array<u32, 3>> face{{x[l[0]], x[l[2]], x[l[1]]}};
+    const Point3 apex = P_[x[i]];
+    double step = INFINITY;
+    for (u32 v : face[0]) step = std::min(step, dist(P_[v], apex));
+    Point3 best;
+    search(face, apex, step * 0.5, best);
+    const int region = region_[t];
+    std::vector<u32> C;
+    std::vector<std::array<u32, 3>> opp;
+    for (const double s : {1.0, 0.5, 0.25, 0.125, 0.0625}) {
+      const Point3 x0{apex.x + s * (best.x - apex.x), apex.y + s * (best.y - apex.y),
+                      apex.z + s * (best.z - apex.z)};
+      if (!visible_cavity(t, x0, C, opp)) continue;
+      double old = INFINITY;
+      for (u32 c : C) old = std::min(old, q_[c]);
+      double len = INFINITY;
+      for (const auto& f : opp)
+        for (u32 v : f) len = std::min(len, dist(P_[v], x0));
+      Point3 y;
+      if (!(search(opp, x0, len * 0.5, y) > old)) continue;
+      bool positive_all = true;
+      for (const auto& f : opp)
+        positive_all = positive_all && orient3d(P_[f[0]], P_[f[1]], P_[f[2]], y) == Sign::Positive;
+      if (!positive_all) continue;
+      const u32 p = static_cast<u32>(P_.size());
+      P_.push_back(y);
+      vt_.emplace_back();
+      fixed_.push_back(0);
+      stamp_.push_back(epoch_);
+      for (u32 c : C) kill(c);
+      for (const auto& f : opp) add({f[0], f[1], f[2], p}, region);
+      return true;
+    }
+    return false;
+  }
+  /// The tets from t on whose faces x0 sees all (C), grown across the faces it does not see,
+  /// and those faces (opp, oriented so that (f, x0) is positive); false where the growth
+  /// meets the boundary, another region or 64 tets.
+  bool visible_cavity(u32 t, const Point3& x0, std::vector<u32>& C,
+                      std::vector<std::array<u32, 3>>& opp) const {
+    C.assign(1, t);
+    for (bool grown = true; grown;) {
+      grown = false;
+      opp.clear();
+      for (std::size_t k = 0; k < C.size(); ++k) {
+        const Tet& y = T_[C[k]];
+        for (int j = 0; j < 4; ++j) {
+          const u32 u = across(C[k], j);
+          if (u != kNone && std::find(C.begin(), C.end(), u) != C.end()) continue;
+          const auto& m = kTetFaces[j];
+          const std::array<u32, 3> f{y[m[0]], y[m[2]], y[m[1]]};
+          if (orient3d(P_[f[0]], P_[f[1]], P_[f[2]], x0) == Sign::Positive) {
+            opp.push_back(f);
+            continue;
+          }
+          if (u == kNone || region_[u] != region_[t] || C.size() == 64) return false;
+          C.push_back(u);
+          grown = true;
+        }
+      }
+    }
+    return true;
   }
   u32 across(u32 t, int i) const {
     const auto& s = faces_.find(key(T_[t], i))->second;

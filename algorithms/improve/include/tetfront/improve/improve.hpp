@@ -14,7 +14,10 @@
 //   - smoothing: a vertex on no boundary face moved to where the worst tet on it is best (a
 //     pattern search);
 //   - vertex insertion: the tet and its neighbours (one layer, then two) replaced by the cones
-//     from a new point, placed by the same search, to their boundary.
+//     from a new point, placed by the same search, to their boundary; then, on a tet with a
+//     boundary face, a point between its apex and the face's best apex, with the cavity that
+//     point must see (a flat face's best tet has its apex far above it; the inner vertices
+//     in the cavity go).
 // A change is made only when every new tet is positive under the exact orient3d and the worst
 // quality of the tets it makes is strictly above the worst of those it takes, so the mesh's q_min
 // never drops. The boundary (faces on one tet), every vertex on it, and the tets' region labels
