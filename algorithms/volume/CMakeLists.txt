@@ -48,4 +48,5 @@ target_link_libraries(tetfront_volume PUBLIC tetfront_spatial)
 # the Delaunay method (geometry and boundary conformity recovery) and the AFT + Delaunay pipeline.
 target_sources(tetfront_volume PRIVATE delaunay/delaunay.cpp delaunay/delaunay_cgal.cpp
                                        delaunay/recovery.cpp delaunay/conformity.cpp
-                                       delaunay/deepest_point.cpp delaunay/delaunay_mesh.cpp)
+                                       delaunay/deepest_point.cpp delaunay/placement.cpp
+                                       delaunay/delaunay_mesh.cpp)

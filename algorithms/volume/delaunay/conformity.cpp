@@ -1,6 +1,5 @@
 #include "conformity.hpp"
-#include "deepest_point.hpp"
-#include "tetfront/improve/pattern_search.hpp"
+#include "placement.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -685,7 +684,7 @@ class Conformity {
   }
 
   /// A position for v in wedge w where every tet on it is positive (exact), chosen for the
-  /// best worst quality by a pattern search along the axes and the faces' inward normals.
+  /// best worst quality (placement.hpp), at least floor_ when it is set.
   bool position(u32 v, const Wedge& w, Point3& out) const {
     // The faces opposite v, outward from v's side: v' must lie on their inner side.
     std::vector<std::array<u32, 3>> opp;
@@ -699,87 +698,7 @@ class Conformity {
     for (const auto& f : w.new_faces) opp.push_back({f[0], f[1], f[2]});
     // tets (f1, f0, f2, v') positive <=> orient3d(f0, f1, f2, v') < 0; flip to the same sense:
     for (std::size_t i = w.tets.size(); i < opp.size(); ++i) std::swap(opp[i][1], opp[i][2]);
-    // The worst quality at x, or, as soon as it is known to be <= floor, some value <= floor
-    // (the search only asks whether a point beats the best so far). The face that was the
-    // worst last time is tried first: the minimum does not depend on the order.
-    std::size_t first = 0;
-    std::vector<FaceQuality> fq;  // quality(f, x) with f's edges measured once
-    fq.reserve(opp.size());
-    for (const auto& f : opp) fq.emplace_back(points_[f[0]], points_[f[1]], points_[f[2]]);
-    auto worst = [&](const Point3& x, double floor = -INFINITY) {
-      double q = INFINITY;
-      for (std::size_t k = 0; k < opp.size(); ++k) {
-        const std::size_t i = k == 0 ? first : (k == first ? 0 : k);
-        const double qi = fq[i].at(x);
-        if (qi < q) q = qi;
-        if (q <= floor) {
-          first = i;
-          break;
-        }
-      }
-      return q;
-    };
-    // Start from the deepest point of the half-spaces (the kernel of the new star), then
-    // improve the worst quality by a pattern search along the axes.
-    std::vector<std::pair<Point3, Point3>> planes;
-    double R = 0;
-    for (const auto& f : opp) {
-      const Point3 &a = points_[f[0]], &b = points_[f[1]], &c = points_[f[2]];
-      Point3 n = normal(a, b, c);
-      const double l = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
-      if (!(l > 0)) return false;
-      planes.push_back({{n.x / l, n.y / l, n.z / l}, a});
-      for (u32 x : f) R = std::max(R, dist(points_[x], points_[v]));
-    }
-    Point3 x;
-    if (floor_ > 0) {
-      // At a floor, first an upper bound of the worst quality any position can reach: with A
-      // the area of the opposite face and S the sum of its edges' cubes, q_T <= 12 sqrt(2) A h / S
-      // at height h above it, so the deepest point of the half-spaces weighted by
-      // 12 sqrt(2) A / S bounds it. Most points that fail a floor fail it here, without the
-      // search.
-      std::vector<std::pair<Point3, Point3>> weighted;
-      double cmax = 0;
-      for (std::size_t i = 0; i < opp.size(); ++i) {
-        const Point3 &a = points_[opp[i][0]], &b = points_[opp[i][1]], &c = points_[opp[i][2]];
-        const Point3 n = normal(a, b, c);
-        const double l = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
-        const double ab = dist(a, b), bc = dist(b, c), ca = dist(c, a);
-        const double w = 6 * std::sqrt(2.0) * l / (ab * ab * ab + bc * bc * bc + ca * ca * ca);
-        cmax = std::max(cmax, w);
-        weighted.push_back({{w * planes[i].first.x, w * planes[i].first.y, w * planes[i].first.z}, a});
-      }
-      for (auto& [n, p] : weighted) n = {n.x / cmax, n.y / cmax, n.z / cmax};
-      if (!(cmax * deepest_point(weighted, points_[v], R, x) >= floor_)) return false;
-    }
-    const double depth = deepest_point(planes, points_[v], R, x);
-    if (!(depth > 0)) return false;
-    auto positive = [&](const Point3& y) {
-      for (const auto& f : opp)
-        if (orient3d(points_[f[0]], points_[f[1]], points_[f[2]], y) != Sign::Positive)
-          return false;
-      return true;
-    };
-    // A depth within the planes' rounding (about 1e-16 R) is hardly a kernel: on hinge.stl 89%
-    // of these failed the exact test after the whole search (which took 85% of the time of the
-    // conformity step). Test the deepest point alone: no tet on it can be better than 1e-14.
-    if (!(depth > 1e-14 * R)) {
-      if (floor_ > 0) return false;  // below any floor
-      if (!positive(x)) return false;
-      out = x;
-      return true;
-    }
-    double wx = worst(x);
-    double step = INFINITY;
-    for (const auto& f : opp)
-      for (u32 y : f) step = std::min(step, dist(points_[y], x));
-    step *= 0.25;
-    x = pattern_search(x, wx, step, step * 1e-4, 200, worst,
-                       [](const Point3&, double, double, std::vector<Point3>&) {});
-    if (floor_ > 0 && !(worst(x) >= floor_)) return false;  // run()'s passes at a floor
-    if (!positive(x)) return false;
-    out = x;
-    return true;
+    return best_position(points_, opp, points_[v], floor_, out);
   }
 
   const Recovery& r_;
