@@ -10,6 +10,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "aft_stats.hpp"
 #include "front_state.hpp"
 #include "tetfront/kernel/measures.hpp"
 #include "tetfront/kernel/stats.hpp"
@@ -44,31 +45,8 @@ Ball ball(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
   return s;
 }
 
-struct Stats {
-  std::size_t rounds = 0, steps = 0, candidates = 0, new_points = 0;
-  std::size_t rejected_orientation = 0, rejected_quality = 0, rejected_intersection = 0,
-              rejected_inverted_face = 0, rejected_front_dihedral = 0, visited = 0;
-  std::size_t near_faces = 0, conflict_tests = 0, repairs = 0, tets_removed = 0, stars = 0;
-  bool over_budget = false;
-  std::size_t left_by_advance = 0;  ///< the front the first advancing stage left (the paper's)
-  double t_octree = 0, t_intersection = 0, t_update = 0, t_total = 0;
-};
-
-/// Accumulates wall time into a counter when profiling.
-class Timer {
- public:
-  Timer(bool on, double& into) : on_(on), into_(into) {
-    if (on_) t0_ = Clock::now();
-  }
-  ~Timer() {
-    if (on_) into_ += std::chrono::duration<double>(Clock::now() - t0_).count();
-  }
-
- private:
-  bool on_;
-  double& into_;
-  Clock::time_point t0_;
-};
+using aft::Stats;
+using aft::Timer;
 
 template <class Policy>
 class Aft {
@@ -760,38 +738,8 @@ class Aft {
     r.mesh.points = points;
     r.leftover.points = std::move(points);
     r.surface_kept = true;
-    auto& s = r.stats;
-    s["tets"] = double(r.mesh.tets.size());
-    s["repairs"] = double(stats_.repairs);
-    s["tets_removed"] = double(stats_.tets_removed);
-    s["over_budget"] = stats_.over_budget ? 1 : 0;
-    s["stars"] = double(stats_.stars);
-    s["leftover_before_repairs"] = double(stats_.left_by_advance);
-    s["max_front"] = double(front_.max_alive());
-    s["new_points"] = double(stats_.new_points);
-    s["rounds"] = double(stats_.rounds + 1);
-    s["steps"] = double(stats_.steps);
-    s["candidates"] = double(stats_.candidates);
-    s["visited"] = double(stats_.visited);
-    s["rejected_orientation"] = double(stats_.rejected_orientation);
-    s["rejected_quality"] = double(stats_.rejected_quality);
-    s["rejected_intersection"] = double(stats_.rejected_intersection);
-    s["rejected_inverted_face"] = double(stats_.rejected_inverted_face);
-    s["rejected_front_dihedral"] = double(stats_.rejected_front_dihedral);
-    s["near_faces"] = double(stats_.near_faces);
-    s["conflict_tests"] = double(stats_.conflict_tests);
-    s["leftover_faces"] = double(r.leftover.triangles.size());
-    s["time_s"] = stats_.t_total;
-    if (o_.profile) {
-      s["time_octree_s"] = stats_.t_octree;
-      s["time_intersection_s"] = stats_.t_intersection;
-      s["time_update_s"] = stats_.t_update;
-    }
-    const PredicateStats& ps = predicate_stats();
-    for (auto k : {PredicateKind::Orient2d, PredicateKind::Orient3d})
-      for (int l = 0; l < static_cast<int>(Layer::Count); ++l)
-        s["predicate_" + std::string(name(k)) + "_" + std::string(name(static_cast<Layer>(l)))] =
-            double(ps.at(k, static_cast<Layer>(l)));
+    aft::report(stats_, r.mesh.tets.size(), front_.max_alive(), r.leftover.triangles.size(), o_.profile,
+                r.stats);
     return r;
   }
 
