@@ -9,9 +9,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <random>
 
 #include "support/meshes.hpp"
 #include "tetfront/improve/improve.hpp"
+#include "tetfront/improve/search_face.hpp"
 #include "tetfront/kernel/measures.hpp"
 #include "tetfront/mesh/certificate.hpp"
 #include "tetfront/surface/builtin.hpp"
@@ -230,6 +233,41 @@ TEST(Improve, AWorstTetOnAFlatBoundaryTriangleGetsAnApexAboveIt) {
         }
     EXPECT_GT(quality_report(r.mesh).q_min, 0.9 * bound) << d;
   }
+}
+
+// The search's two-lane objective is its scalar one to the last bit, on random tets and on
+// nearly flat ones (y a hair off the face's plane, of either sign), small and large, far from
+// the origin: the search compares them with each other. And the scalar one is quality() up to
+// rounding.
+TEST(Improve, TheSearchsTwoLaneQualityIsItsScalarOneToTheLastBit) {
+  std::mt19937_64 g(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  auto point = [&](double s, const Point3& o) { return Point3{o.x + s * u(g), o.y + s * u(g), o.z + s * u(g)}; };
+  int n = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const double s = std::pow(10.0, -6 + (i % 13));
+    const Point3 o{1e3 * (i % 5), -7.5 * (i % 3), 0.25};
+    const Point3 a = point(s, o), b = point(s, o), c = point(s, o), d = point(s, o), e = point(s, o);
+    Point3 y = point(s, o);
+    if (i % 2) {  // nearly on abc's plane
+      const double w1 = std::fabs(u(g)), w2 = std::fabs(u(g)) * (1 - w1);
+      const double eps = u(g) * 1e-12 * s;
+      y = {a.x + w1 * (b.x - a.x) + w2 * (c.x - a.x) + eps, a.y + w1 * (b.y - a.y) + w2 * (c.y - a.y),
+           a.z + w1 * (b.z - a.z) + w2 * (c.z - a.z) - eps};
+    }
+    const SearchFace f = make_search_face(a, b, c), h = make_search_face(d, e, a);
+    double qf = 0, qh = 0;
+    search_quality2(f, h, y, qf, qh);
+    const double sf = search_quality(f, y), sh = search_quality(h, y);
+    ASSERT_EQ(std::memcmp(&qf, &sf, sizeof qf), 0) << i << ": " << qf << " " << sf;
+    ASSERT_EQ(std::memcmp(&qh, &sh, sizeof qh), 0) << i << ": " << qh << " " << sh;
+    const double q = quality(a, b, c, y);
+    if (std::fabs(q) > 1e-3) {
+      EXPECT_NEAR(sf, q, 1e-12 * std::fabs(q)) << i;
+      ++n;
+    }
+  }
+  EXPECT_GT(n, 1000);
 }
 
 }  // namespace

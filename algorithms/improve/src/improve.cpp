@@ -1,5 +1,6 @@
 #include "tetfront/improve/improve.hpp"
 #include "tetfront/improve/pattern_search.hpp"
+#include "tetfront/improve/search_face.hpp"
 
 #include <algorithm>
 #include <array>
@@ -11,10 +12,6 @@
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 #include "tetfront/kernel/measures.hpp"
 #include "tetfront/kernel/predicates.hpp"
@@ -559,17 +556,10 @@ class Improver {
   /// worst tet (f, y) over the faces f is best; returns that worst quality, y in out.
   double search(const std::vector<std::array<u32, 3>>& opp, const Point3& x0, double step,
                 Point3& out) {
-    // Per face: a corner, the normal (b - a) x (c - a) and the cubes of its edges, so that the
+    // Per face: a corner, its normal and the cubes of its edges (search_face.hpp), so that the
     // quality of (a, b, c, y), 36 sqrt 2 V / sum l^3, takes three lengths instead of six.
     faces_data_.clear();
-    for (const auto& f : opp) {
-      const Point3 &a = P_[f[0]], &b = P_[f[1]], &c = P_[f[2]];
-      const Point3 u{b.x - a.x, b.y - a.y, b.z - a.z}, v{c.x - a.x, c.y - a.y, c.z - a.z};
-      const double lab = dist(a, b), lbc = dist(b, c), lca = dist(c, a);
-      faces_data_.push_back({a, b, c,
-                             {u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x},
-                             lab * lab * lab + lbc * lbc * lbc + lca * lca * lca});
-    }
+    for (const auto& f : opp) faces_data_.push_back(make_search_face(P_[f[0]], P_[f[1]], P_[f[2]]));
     std::size_t first = 0;  // the face that was worst last time, tried first
     // Each face's quality at the last point evaluated in full: a full evaluation beats the
     // best so far, so the search moves there, and more() then reads the qualities at x here
@@ -581,16 +571,17 @@ class Improver {
     Point3 q_at_point{};
     auto worst = [&](const Point3& y, double floor) {
       double q = INFINITY;
-      // Two faces at a time (q_of2 gives q_of's bits), checked in the same order as one by
-      // one: the search is bound by the square roots and the division, and SSE2 does two.
+      // Two faces at a time (search_quality2 gives search_quality's bits), checked in the same
+      // order as one by one: the search is bound by the square roots and the division, and
+      // SSE2 does two.
       auto order = [&](std::size_t k) { return k == 0 ? first : (k == first ? 0 : k); };
       for (std::size_t k = 0; k < nf; k += 2) {
         const std::size_t i = order(k);
         if (k + 1 < nf) {
           const std::size_t j = order(k + 1);
-          q_of2(faces_data_[i], faces_data_[j], y, q_try_[i], q_try_[j]);
+          search_quality2(faces_data_[i], faces_data_[j], y, q_try_[i], q_try_[j]);
         } else {
-          q_try_[i] = q_of(faces_data_[i], y);
+          q_try_[i] = search_quality(faces_data_[i], y);
         }
         q = std::min(q, q_try_[i]);
         if (q <= floor) {
@@ -620,11 +611,12 @@ class Improver {
       Point3 sum{0, 0, 0};
       const bool cached = have_q_at && q_at_point.x == x.x && q_at_point.y == x.y && q_at_point.z == x.z;
       for (std::size_t i = 0; i < nf; ++i) {
-        const FaceData& f = faces_data_[i];
-        const double q = cached ? q_at_[i] : q_of(f, x);
+        const SearchFace& f = faces_data_[i];
+        const double q = cached ? q_at_[i] : search_quality(f, x);
         if (q > wx + 1e-3 * std::fabs(wx) + 1e-300) continue;
-        Point3 g{(q_of(f, {x.x + h, x.y, x.z}) - q) / h, (q_of(f, {x.x, x.y + h, x.z}) - q) / h,
-                 (q_of(f, {x.x, x.y, x.z + h}) - q) / h};
+        Point3 g{(search_quality(f, {x.x + h, x.y, x.z}) - q) / h,
+                 (search_quality(f, {x.x, x.y + h, x.z}) - q) / h,
+                 (search_quality(f, {x.x, x.y, x.z + h}) - q) / h};
         const double l = std::sqrt(g.x * g.x + g.y * g.y + g.z * g.z);
         if (!(l > 0) || grads.size() == 8) continue;
         g = {g.x / l, g.y / l, g.z / l};
@@ -691,50 +683,7 @@ class Improver {
   std::unordered_map<FaceKey, std::array<u32, 2>, FaceKeyHash> faces_;  // a face's one or two tets
   std::vector<std::vector<u32>> vt_;    // per vertex: its tets (dead ones dropped lazily)
   std::vector<std::uint8_t> fixed_;     // per vertex: on the boundary
-  struct FaceData {
-    Point3 a, b, c, n;
-    double cubes;
-  };
-  /// The quality of (a, b, c, y) from a face's data: 36 sqrt 2 V / sum l^3 as quality() has it
-  /// (the face's own edges summed first), 0 where the sum is not positive.
-  static double q_of(const FaceData& f, const Point3& y) {
-    const double la = dist(f.a, y), lb = dist(f.b, y), lc = dist(f.c, y);
-    const double sum = f.cubes + la * la * la + lb * lb * lb + lc * lc * lc;
-    const double six_v = f.n.x * (y.x - f.a.x) + f.n.y * (y.y - f.a.y) + f.n.z * (y.z - f.a.z);
-    return sum > 0 ? 6.0 * std::sqrt(2.0) * six_v / sum : 0.0;
-  }
-  /// q_of for two faces at once, in SSE2's two lanes: the same operations in the same order,
-  /// each correctly rounded, so each value is q_of's to the last bit.
-  static void q_of2(const FaceData& f, const FaceData& g, const Point3& y, double& qf, double& qg) {
-#if !defined(__SSE2__)
-    qf = q_of(f, y);
-    qg = q_of(g, y);
-#else
-    auto pair = [](double lo, double hi) { return _mm_set_pd(hi, lo); };
-    const __m128d yx = _mm_set1_pd(y.x), yy = _mm_set1_pd(y.y), yz = _mm_set1_pd(y.z);
-    auto len = [&](__m128d px, __m128d py, __m128d pz) {
-      const __m128d dx = _mm_sub_pd(px, yx), dy = _mm_sub_pd(py, yy), dz = _mm_sub_pd(pz, yz);
-      const __m128d s =
-          _mm_add_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)), _mm_mul_pd(dz, dz));
-      const __m128d l = _mm_sqrt_pd(s);
-      return _mm_mul_pd(_mm_mul_pd(l, l), l);
-    };
-    const __m128d ax = pair(f.a.x, g.a.x), ay = pair(f.a.y, g.a.y), az = pair(f.a.z, g.a.z);
-    const __m128d la3 = len(ax, ay, az);
-    const __m128d lb3 = len(pair(f.b.x, g.b.x), pair(f.b.y, g.b.y), pair(f.b.z, g.b.z));
-    const __m128d lc3 = len(pair(f.c.x, g.c.x), pair(f.c.y, g.c.y), pair(f.c.z, g.c.z));
-    const __m128d sum = _mm_add_pd(_mm_add_pd(_mm_add_pd(pair(f.cubes, g.cubes), la3), lb3), lc3);
-    const __m128d six_v =
-        _mm_add_pd(_mm_add_pd(_mm_mul_pd(pair(f.n.x, g.n.x), _mm_sub_pd(yx, ax)),
-                              _mm_mul_pd(pair(f.n.y, g.n.y), _mm_sub_pd(yy, ay))),
-                   _mm_mul_pd(pair(f.n.z, g.n.z), _mm_sub_pd(yz, az)));
-    const __m128d q = _mm_div_pd(_mm_mul_pd(_mm_set1_pd(6.0 * std::sqrt(2.0)), six_v), sum);
-    const __m128d r = _mm_and_pd(_mm_cmpgt_pd(sum, _mm_setzero_pd()), q);
-    qf = _mm_cvtsd_f64(r);
-    qg = _mm_cvtsd_f64(_mm_unpackhi_pd(r, r));
-#endif
-  }
-  std::vector<FaceData> faces_data_;  // search()'s scratch
+  std::vector<SearchFace> faces_data_;  // search()'s scratch
   std::vector<double> q_try_, q_at_;  // search()'s qualities per face (see worst there)
   // Change stamps: epoch_ counts attempts and changes; stamp_ per vertex, the epoch of the last
   // change to a tet on it (made, removed, reshaped); tried_ per tet, the epoch of its last
