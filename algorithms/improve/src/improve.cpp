@@ -320,13 +320,7 @@ class Improver {
       for (const auto& f : opp)
         positive_all = positive_all && orient3d(P_[f[0]], P_[f[1]], P_[f[2]], y) == Sign::Positive;
       if (!positive_all) continue;
-      const u32 p = static_cast<u32>(P_.size());
-      P_.push_back(y);
-      vt_.emplace_back();
-      fixed_.push_back(0);
-      stamp_.push_back(epoch_);
-      for (u32 c : C) kill(c);
-      for (const auto& f : opp) add({f[0], f[1], f[2], p}, region);
+      cone(C, opp, y, region);
       return true;
     }
     return false;
@@ -388,15 +382,21 @@ class Improver {
     if (!(wx > old)) return false;
     for (const auto& f : opp)
       if (orient3d(P_[f[0]], P_[f[1]], P_[f[2]], x) != Sign::Positive) return false;
+    cone(C, opp, x, region_[C[0]]);
+    return true;
+  }
+
+  /// The tets C replaced by the cones from a new inner point y to the faces opp (the cavity's
+  /// boundary, each (f, y) positive), in region r.
+  void cone(const std::vector<u32>& C, const std::vector<std::array<u32, 3>>& opp, const Point3& y,
+            int r) {
     const u32 p = static_cast<u32>(P_.size());
-    P_.push_back(x);
+    P_.push_back(y);
     vt_.emplace_back();
     fixed_.push_back(0);
     stamp_.push_back(epoch_);
-    const int r = region_[C[0]];
     for (u32 t : C) kill(t);
     for (const auto& f : opp) add({f[0], f[1], f[2], p}, r);
-    return true;
   }
 
   /// The 2-3 flip of face i of tet t: the face's two tets replaced by three around the edge
