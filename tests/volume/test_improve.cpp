@@ -232,6 +232,8 @@ TEST(Improve, AWorstTetOnAFlatBoundaryTriangleGetsAnApexAboveIt) {
           bound = std::max(bound, std::fabs(quality(a, b, m, x)));
         }
     EXPECT_GT(quality_report(r.mesh).q_min, 0.9 * bound) << d;
+    EXPECT_GT(r.stats.at("improve_inserted_above"), 0) << d;
+    EXPECT_LE(r.stats.at("improve_inserted_above"), r.stats.at("improve_inserted")) << d;
   }
 }
 

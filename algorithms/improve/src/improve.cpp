@@ -188,7 +188,7 @@ class Improver {
         }
     if (o_.collapse && !collapse_first && collapse_one()) return true;
     // Insertion is tried once per tet: it rarely succeeds and costs two searches.
-    if (o_.insert && !insert_tried_[t] && (insert_tried_[t] = 1, insert_point(t))) {
+    if (o_.insert && !insert_tried_[t] && (insert_tried_[t] = 1, insert_point(t, st))) {
       ++st.inserted;
       return true;
     }
@@ -270,7 +270,7 @@ class Improver {
   /// Vertex insertion: the tets of t's neighbourhood (t and the tets across its inner faces,
   /// then one layer more) replaced by the cones from a new point to the neighbourhood's
   /// boundary, the point placed where the worst of them is best.
-  bool insert_point(u32 t) {
+  bool insert_point(u32 t, ImproveStats& st) {
     std::vector<u32> C{t};
     for (int layer = 0; layer < 2; ++layer) {
       const std::size_t n = C.size();
@@ -283,7 +283,10 @@ class Improver {
       if (try_insert(C)) return true;
     }
     for (int i = 0; i < 4; ++i)
-      if (across(t, i) == kNone && insert_above(t, i)) return true;
+      if (across(t, i) == kNone && insert_above(t, i)) {
+        ++st.inserted_above;
+        return true;
+      }
     return false;
   }
   /// Vertex insertion above boundary face i of t. A tet on a boundary face is capped by the

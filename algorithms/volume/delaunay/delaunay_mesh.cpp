@@ -50,6 +50,7 @@ void remove_slivers(TetMesh& m, const DelaunayMeshOptions& options, std::map<std
   stats["improve_flips32"] = double(imp.flips32);
   stats["improve_smoothed"] = double(imp.smoothed);
   stats["improve_inserted"] = double(imp.inserted);
+  stats["improve_inserted_above"] = double(imp.inserted_above);
   stats["improve_collapsed"] = double(imp.collapsed);
   stats["improve_passes"] = double(imp.passes);
   stats["improve_focus_passes"] = double(imp.focus_passes);

@@ -53,6 +53,7 @@ struct ImproveStats {
   std::size_t smoothed = 0;  ///< vertex moves
   std::size_t collapsed = 0;  ///< inner vertices removed by collapse
   std::size_t inserted = 0;   ///< new vertices
+  std::size_t inserted_above = 0;  ///< of them above a boundary face
   int passes = 0;
   int focus_passes = 0;  ///< passes over the tets below focus_target, after those
   std::size_t bad_before = 0;  ///< tets below the target at the start
