@@ -305,26 +305,12 @@ class Improver {
     for (u32 v : face[0]) step = std::min(step, dist(P_[v], apex));
     Point3 best;
     search(face, apex, step * 0.5, best);
-    const int region = region_[t];
     std::vector<u32> C;
     std::vector<std::array<u32, 3>> opp;
     for (const double s : {1.0, 0.5, 0.25, 0.125, 0.0625}) {
       const Point3 x0{apex.x + s * (best.x - apex.x), apex.y + s * (best.y - apex.y),
                       apex.z + s * (best.z - apex.z)};
-      if (!visible_cavity(t, x0, C, opp)) continue;
-      double old = INFINITY;
-      for (u32 c : C) old = std::min(old, q_[c]);
-      double len = INFINITY;
-      for (const auto& f : opp)
-        for (u32 v : f) len = std::min(len, dist(P_[v], x0));
-      Point3 y;
-      if (!(search(opp, x0, len * 0.5, y) > old)) continue;
-      bool positive_all = true;
-      for (const auto& f : opp)
-        positive_all = positive_all && orient3d(P_[f[0]], P_[f[1]], P_[f[2]], y) == Sign::Positive;
-      if (!positive_all) continue;
-      cone(C, opp, y, region);
-      return true;
+      if (visible_cavity(t, x0, C, opp) && insert_in(C, opp, x0)) return true;
     }
     return false;
   }
@@ -362,10 +348,8 @@ class Improver {
   }
   bool try_insert(const std::vector<u32>& C) {
     std::vector<std::array<u32, 3>> opp;  // the cavity's faces: (f0, f1, f2, p) positive inside
-    double old = INFINITY;
     Point3 c{0, 0, 0};
     for (u32 t : C) {
-      old = std::min(old, q_[t]);
       const Tet& x = T_[t];
       for (int i = 0; i < 4; ++i) {
         const u32 u = across(t, i);
@@ -376,30 +360,36 @@ class Improver {
       for (u32 v : x) c = {c.x + P_[v].x, c.y + P_[v].y, c.z + P_[v].z};
     }
     const double w = 1.0 / (4.0 * C.size());
-    c = {c.x * w, c.y * w, c.z * w};
-    double step = INFINITY;
-    for (const auto& f : opp)
-      for (u32 v : f) step = std::min(step, dist(P_[v], c));
-    Point3 x;
-    const double wx = search(opp, c, step * 0.5, x);
-    if (!(wx > old)) return false;
-    for (const auto& f : opp)
-      if (orient3d(P_[f[0]], P_[f[1]], P_[f[2]], x) != Sign::Positive) return false;
-    cone(C, opp, x, region_[C[0]]);
-    return true;
+    return insert_in(C, opp, {c.x * w, c.y * w, c.z * w});
   }
 
-  /// The tets C replaced by the cones from a new inner point y to the faces opp (the cavity's
-  /// boundary, each (f, y) positive), in region r.
-  void cone(const std::vector<u32>& C, const std::vector<std::array<u32, 3>>& opp, const Point3& y,
-            int r) {
+  /// The tets C replaced by the cones from a new inner point to their boundary's faces opp
+  /// (each (f, p) positive for p inside), the point placed by the search from `start`, when the
+  /// worst new tet beats the worst of C and every new tet is positive.
+  bool insert_in(const std::vector<u32>& C, const std::vector<std::array<u32, 3>>& opp,
+                 const Point3& start) {
+    double old = INFINITY;
+    for (u32 t : C) old = std::min(old, q_[t]);
+    double step = INFINITY;
+    for (const auto& f : opp)
+      for (u32 v : f) step = std::min(step, dist(P_[v], start));
+    Point3 x;
+    if (!(search(opp, start, step * 0.5, x) > old) || !sees_all(opp, x)) return false;
     const u32 p = static_cast<u32>(P_.size());
-    P_.push_back(y);
+    P_.push_back(x);
     vt_.emplace_back();
     fixed_.push_back(0);
     stamp_.push_back(epoch_);
+    const int r = region_[C[0]];
     for (u32 t : C) kill(t);
     for (const auto& f : opp) add({f[0], f[1], f[2], p}, r);
+    return true;
+  }
+  /// Whether every tet (f, y) over the faces f is positive (exact).
+  bool sees_all(const std::vector<std::array<u32, 3>>& opp, const Point3& y) const {
+    for (const auto& f : opp)
+      if (orient3d(P_[f[0]], P_[f[1]], P_[f[2]], y) != Sign::Positive) return false;
+    return true;
   }
 
   /// The 2-3 flip of face i of tet t: the face's two tets replaced by three around the edge
@@ -664,9 +654,7 @@ class Improver {
     }
     Point3 x;
     const double wx = search(opp, P_[v], step * 0.25, x);
-    if (!(wx > old)) return false;
-    for (const auto& f : opp)
-      if (orient3d(P_[f[0]], P_[f[1]], P_[f[2]], x) != Sign::Positive) return false;
+    if (!(wx > old) || !sees_all(opp, x)) return false;
     P_[v] = x;
     ++epoch_;
     for (u32 t : tets) {
