@@ -302,7 +302,7 @@ class Improver {
     const std::vector<std::array<u32, 3>> face{{x[l[0]], x[l[2]], x[l[1]]}};
     const Point3 apex = P_[x[i]];
     double step = INFINITY;
-    for (u32 v : face[0]) step = std::min(step, dist(P_[v], apex));
+    for (u32 v : face[0]) step = std::min(step, search_dist(P_[v], apex));
     Point3 best;
     search(face, apex, step * 0.5, best);
     std::vector<u32> C;
@@ -372,7 +372,7 @@ class Improver {
     for (u32 t : C) old = std::min(old, q_[t]);
     double step = INFINITY;
     for (const auto& f : opp)
-      for (u32 v : f) step = std::min(step, dist(P_[v], start));
+      for (u32 v : f) step = std::min(step, search_dist(P_[v], start));
     Point3 x;
     if (!(search(opp, start, step * 0.5, x) > old) || !sees_all(opp, x)) return false;
     const u32 p = static_cast<u32>(P_.size());
@@ -541,10 +541,6 @@ class Improver {
     return true;
   }
 
-  static double dist(const Point3& a, const Point3& b) {
-    return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
-  }
-
   /// A pattern search along the axes from x0 (first step `step`) for the point y where the
   /// worst tet (f, y) over the faces f is best; returns that worst quality, y in out.
   double search(const std::vector<std::array<u32, 3>>& opp, const Point3& x0, double step,
@@ -650,7 +646,7 @@ class Improver {
       opp.push_back({x[l[0]], x[l[2]], x[l[1]]});
       old = std::min(old, q_[t]);
       for (u32 w : x)
-        if (w != v) step = std::min(step, dist(P_[w], P_[v]));
+        if (w != v) step = std::min(step, search_dist(P_[w], P_[v]));
     }
     Point3 x;
     const double wx = search(opp, P_[v], step * 0.25, x);

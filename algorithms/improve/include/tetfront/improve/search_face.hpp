@@ -20,6 +20,7 @@ struct SearchFace {
   double cubes;
 };
 
+/// The distance of p and q (also the search's first steps in improve.cpp).
 inline double search_dist(const Point3& p, const Point3& q) {
   return std::sqrt((p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y) + (p.z - q.z) * (p.z - q.z));
 }
