@@ -55,16 +55,6 @@ double quality_from_cubes(const Point3& a, const Point3& b, const Point3& c, con
   return 36.0 * std::sqrt(2.0) * signed_volume(a, b, c, d) / sum;
 }
 
-FaceQuality::FaceQuality(const Point3& a, const Point3& b, const Point3& c)
-    : a_(a), b_(b), c_(c), ab3_(edge_cube(a, b)), ac3_(edge_cube(a, c)), bc3_(edge_cube(b, c)) {}
-
-double FaceQuality::at(const Point3& x) const {
-  // In quality()'s order: ab, ac, ax, bc, bx, cx.
-  const std::array<double, 6> cubes{ab3_, ac3_, edge_cube(a_, x),
-                                    bc3_, edge_cube(b_, x), edge_cube(c_, x)};
-  return quality_from_cubes(a_, b_, c_, x, cubes);
-}
-
 double quality_exact_sign(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
   const Sign s = orient3d(a, b, c, d);
   if (s == Sign::Zero) return 0;

@@ -32,21 +32,39 @@ struct ScaledPoints {
   double scale = 1;
 };
 
-TEST(Measures, FaceQualityIsQualityToTheLastBit) {
+TEST(Measures, FaceQualityIsQualityToTheLastBitInOneLaneOrTwo) {
   ScaledPoints r(0xface);
   for (int trial = 0; trial < 2000; ++trial) {
     r.rescale();
     const Point3 a = r.point(), b = r.point(), c = r.point();
-    const FaceQuality f(a, b, c);
+    const FaceQuality f(a, b, c), g(b, c, a);
     for (int k = 0; k < 8; ++k) {
       // Anywhere, nearly in the face's plane, and on a corner.
       for (const Point3& x : {r.point(), r.near(a, b, c), a}) {
         const double want = quality(a, b, c, x), got = f.at(x);
         ASSERT_EQ(std::memcmp(&want, &got, sizeof want), 0)
             << "trial " << trial << ": " << want << " vs " << got;
+        // Two faces in two lanes: each lane is the one face's value, either way round.
+        const double want_g = quality(b, c, a, x);
+        double qf, qg;
+        FaceQuality::at2(f, g, x, qf, qg);
+        ASSERT_EQ(std::memcmp(&want, &qf, sizeof want), 0) << "trial " << trial << ": " << want << " vs " << qf;
+        ASSERT_EQ(std::memcmp(&want_g, &qg, sizeof want), 0) << "trial " << trial << ": " << want_g << " vs " << qg;
+        FaceQuality::at2(g, f, x, qg, qf);
+        ASSERT_EQ(std::memcmp(&want, &qf, sizeof want), 0) << "trial " << trial;
+        ASSERT_EQ(std::memcmp(&want_g, &qg, sizeof want), 0) << "trial " << trial;
       }
     }
   }
+
+  // A face and point all in one place: no edge, q 0 (not a NaN), in either form.
+  const Point3 p{0.5, -2, 3};
+  const FaceQuality z(p, p, p), f(p, {1, 0, 0}, {0, 1, 0});
+  EXPECT_EQ(z.at(p), 0.0);
+  double qz, qf;
+  FaceQuality::at2(z, f, p, qz, qf);
+  EXPECT_EQ(qz, 0.0);
+  EXPECT_EQ(qf, quality(p, {1, 0, 0}, {0, 1, 0}, p));
 }
 
 TEST(Measures, QualityFromCubesIsQualityToTheLastBit) {

@@ -21,15 +21,31 @@ bool best_position(const std::vector<Point3>& points, const std::vector<std::arr
   fq.reserve(opp.size());
   for (const auto& f : opp) fq.emplace_back(points[f[0]], points[f[1]], points[f[2]]);
   auto worst = [&](const Point3& x, double floor = -INFINITY) {
-    double q = INFINITY;
-    for (std::size_t k = 0; k < opp.size(); ++k) {
-      const std::size_t i = k == 0 ? first : (k == first ? 0 : k);
-      const double qi = fq[i].at(x);
+    double q = fq[first].at(x);
+    if (q <= floor) return q;
+    // The others two at a time (FaceQuality::at2, the same values).
+    constexpr std::size_t kNo = std::size_t(-1);
+    std::size_t held = kNo;
+    for (std::size_t i = 0; i < fq.size(); ++i) {
+      if (i == first) continue;
+      if (held == kNo) {
+        held = i;
+        continue;
+      }
+      double qh, qi;
+      FaceQuality::at2(fq[held], fq[i], x, qh, qi);
+      if (qh < q) q = qh;
       if (qi < q) q = qi;
       if (q <= floor) {
-        first = i;
-        break;
+        first = qh <= qi ? held : i;
+        return q;
       }
+      held = kNo;
+    }
+    if (held != kNo) {
+      const double qh = fq[held].at(x);
+      if (qh < q) q = qh;
+      if (q <= floor) first = held;
     }
     return q;
   };
