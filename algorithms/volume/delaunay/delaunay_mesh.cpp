@@ -91,12 +91,16 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
   rec.recover();
   const double t_recover = seconds_since(t0);
   rec.classify();
+  const auto t_refine0 = std::chrono::steady_clock::now();
   const std::size_t refined =
       options.refine_quality > 0 ? rec.refine(options.refine_quality, options.max_refine_points
                                                                          ? options.max_refine_points
                                                                          : 4 * pts.size() + 1000)
                                  : 0;
+  const double t_refine = seconds_since(t_refine0);
+  const auto t_conform0 = std::chrono::steady_clock::now();
   Conformed conf = conform(rec, rec.inside_cells(), labels, options.placement_floor);
+  const double t_conform = seconds_since(t_conform0);
   const std::size_t left = conf.left;
   TetMesh& m = conf.mesh;
   // Only a mesh that keeps the surface: the pipeline discards the others or, with
@@ -144,6 +148,8 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
   s["conformity_failed_position"] = double(conf.failures.position);
   s["conformity_failed_fit"] = double(conf.failures.fit);
   s["recovery_seconds"] = t_recover;
+  s["refinement_seconds"] = t_refine;
+  s["conformity_seconds"] = t_conform;
   s["seconds"] = seconds_since(t0);
   return result;
 }
