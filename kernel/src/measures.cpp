@@ -20,40 +20,8 @@ V3 cross(const V3& a, const V3& b) {
 }
 double norm(const V3& a) { return std::sqrt(dot(a, a)); }
 
-double det(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
-  return dot(sub(b, a), cross(sub(c, a), sub(d, a)));
-}
 
 }  // namespace
-
-double signed_volume(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
-  return det(a, b, c, d) / 6.0;
-}
-
-double quality(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
-  const Point3* p[4] = {&a, &b, &c, &d};
-  double sum = 0;
-  for (int i = 0; i < 4; ++i)
-    for (int j = i + 1; j < 4; ++j) {
-      const double l = norm(sub(*p[j], *p[i]));
-      sum += l * l * l;
-    }
-  if (sum == 0) return 0;
-  return 36.0 * std::sqrt(2.0) * signed_volume(a, b, c, d) / sum;
-}
-
-double edge_cube(const Point3& p, const Point3& q) {
-  const double l = norm(sub(q, p));
-  return l * l * l;
-}
-
-double quality_from_cubes(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
-                          const std::array<double, 6>& cubes) {
-  double sum = 0;
-  for (double l3 : cubes) sum += l3;
-  if (sum == 0) return 0;
-  return 36.0 * std::sqrt(2.0) * signed_volume(a, b, c, d) / sum;
-}
 
 double quality_exact_sign(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
   const Sign s = orient3d(a, b, c, d);

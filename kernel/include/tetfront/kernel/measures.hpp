@@ -14,20 +14,40 @@
 namespace tetfront {
 
 /// Signed volume det[b-a, c-a, d-a] / 6: positive for a positively oriented tetrahedron.
-double signed_volume(const Point3& a, const Point3& b, const Point3& c, const Point3& d);
+/// (Inline, as quality() and edge_cube() are: sliver removal rates millions of tets with them.)
+inline double signed_volume(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
+  // (b - a) . ((c - a) x (d - a))
+  const double ux = c.x - a.x, uy = c.y - a.y, uz = c.z - a.z;
+  const double wx = d.x - a.x, wy = d.y - a.y, wz = d.z - a.z;
+  const double kx = uy * wz - uz * wy, ky = uz * wx - ux * wz, kz = ux * wy - uy * wx;
+  return ((b.x - a.x) * kx + (b.y - a.y) * ky + (b.z - a.z) * kz) / 6.0;
+}
+
+/// The cube of |q - p|, as quality() measures an edge (the same in either direction).
+inline double edge_cube(const Point3& p, const Point3& q) {
+  const double dx = q.x - p.x, dy = q.y - p.y, dz = q.z - p.z;
+  const double l = std::sqrt(dx * dx + dy * dy + dz * dz);
+  return l * l * l;
+}
 
 /// The paper's quality q_T = 36 sqrt(2) V / sum_{i<j} l_ij^3, with V the signed volume:
 /// 1 for the regular tetrahedron, 0 for a flat one, negative for an inverted one.
-double quality(const Point3& a, const Point3& b, const Point3& c, const Point3& d);
-
-/// The cube of |q - p|, as quality() measures an edge (the same in either direction).
-double edge_cube(const Point3& p, const Point3& q);
+inline double quality(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
+  const double sum = edge_cube(a, b) + edge_cube(a, c) + edge_cube(a, d) + edge_cube(b, c) +
+                     edge_cube(b, d) + edge_cube(c, d);
+  if (sum == 0) return 0;
+  return 36.0 * std::sqrt(2.0) * signed_volume(a, b, c, d) / sum;
+}
 
 /// quality(a, b, c, d) from its six edge cubes (edge_cube of ab, ac, ad, bc, bd, cd, in that
 /// order), summed as quality() sums them: the value is quality()'s to the last bit. For
 /// callers that rate many tets over a few points, such as the triangulations of an edge's ring.
-double quality_from_cubes(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
-                          const std::array<double, 6>& cubes);
+inline double quality_from_cubes(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
+                                 const std::array<double, 6>& cubes) {
+  const double sum = cubes[0] + cubes[1] + cubes[2] + cubes[3] + cubes[4] + cubes[5];
+  if (sum == 0) return 0;
+  return 36.0 * std::sqrt(2.0) * signed_volume(a, b, c, d) / sum;
+}
 
 /// quality(a, b, c, x) for one face abc and many points x, with the face's three edges
 /// measured once: the same operations in the same order, so the value is quality()'s to the
