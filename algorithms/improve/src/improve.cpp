@@ -209,29 +209,39 @@ class Improver {
         if (w != v && std::find(nbrs.begin(), nbrs.end(), w) == nbrs.end()) nbrs.push_back(w);
     }
     std::sort(nbrs.begin(), nbrs.end());
-    double best_q = old;
     std::vector<Tet> nt, best;  // the tets made by the collapse onto w, and by the best one
     std::vector<int> regions, best_regions;
-    for (u32 w : nbrs) {
-      nt.clear();
-      regions.clear();
-      double q = INFINITY;
-      for (u32 t : tets) {
-        Tet x = T_[t];
-        if (x[0] == w || x[1] == w || x[2] == w || x[3] == w) continue;
-        for (u32& y : x)
-          if (y == v) y = w;
-        q = std::min(q, quality_of(x));
-        if (!(q > best_q)) break;
-        nt.push_back(x);
-        regions.push_back(region_[t]);
+    // The first neighbour with the best worst tet, all positive, whose tets fit the mesh: the
+    // fit (a hash table of the new faces) is checked on the winner alone; one that does not
+    // fit is left out and the scan made again (the same choice as checking each in turn).
+    std::vector<u32> unfit;
+    for (;;) {
+      double best_q = old;
+      u32 best_w = kNone;
+      for (u32 w : nbrs) {
+        if (std::find(unfit.begin(), unfit.end(), w) != unfit.end()) continue;
+        nt.clear();
+        regions.clear();
+        double q = INFINITY;
+        for (u32 t : tets) {
+          Tet x = T_[t];
+          if (x[0] == w || x[1] == w || x[2] == w || x[3] == w) continue;
+          for (u32& y : x)
+            if (y == v) y = w;
+          q = std::min(q, quality_of(x));
+          if (!(q > best_q)) break;
+          nt.push_back(x);
+          regions.push_back(region_[t]);
+        }
+        if (!(q > best_q)) continue;
+        bool ok = true;
+        for (const Tet& x : nt) ok = ok && positive(x);
+        if (ok) best_q = q, best_w = w, best.swap(nt), best_regions.swap(regions);
       }
-      if (!(q > best_q)) continue;
-      bool ok = true;
-      for (const Tet& x : nt) ok = ok && positive(x);
-      if (ok && faces_match(tets, nt)) best_q = q, best.swap(nt), best_regions.swap(regions);
+      if (best_w == kNone) return false;
+      if (faces_match(tets, best)) break;
+      unfit.push_back(best_w);
     }
-    if (!(best_q > old)) return false;
     for (u32 t : tets) kill(t);
     for (std::size_t i = 0; i < best.size(); ++i) add(best[i], best_regions[i]);
     return true;
