@@ -123,6 +123,20 @@ class Recovery {
     }
     return false;
   }
+  /// fn(g) for each input face g that vertex v lies on (faces_of() without the copy).
+  template <class Fn>
+  void for_each_face_of(u32 v, Fn&& fn) const {
+    switch (kind_[v]) {
+      case Kind::Input:
+        for (u32 g : vertex_faces_[v]) fn(g);
+        return;
+      case Kind::OnEdge:
+        for (u32 g : edge_faces_[owner_[v]]) fn(g);
+        return;
+      case Kind::OnFace: fn(owner_[v]); return;
+      case Kind::Interior: return;
+    }
+  }
   /// The input faces a vertex lies on.
   std::vector<u32> faces_of(u32 v) const {
     switch (kind_[v]) {
@@ -206,9 +220,10 @@ class Recovery {
   void note_new_cells() {
     if (vcell_.size() < dt_.points().size()) vcell_.resize(dt_.points().size(), kNone);
     if (touched_.size() < dt_.points().size()) touched_.resize(dt_.points().size(), 1);
+    if (face_touched_.size() < dt_.points().size()) face_touched_.resize(dt_.points().size(), 1);
     for (u32 n : dt_.new_cells())
       for (u32 x : dt_.cells()[n].v)
-        if (x != Delaunay3::kInfinite) vcell_[x] = n, touched_[x] = 1;
+        if (x != Delaunay3::kInfinite) vcell_[x] = n, touched_[x] = 1, face_touched_[x] = 1;
   }
   /// Whether ab is a triangulation edge: a walk over the cells around a.
   bool has_edge(u32 a, u32 b) {
@@ -293,7 +308,20 @@ class Recovery {
   /// For every input face not covered by triangulation faces, a Steiner point where a crossing
   /// triangulation edge meets it; false when every face is covered.
   bool split_uncovered_faces() {
-    // The triangulation faces on each input face.
+    // Only the faces uncovered at the last check, or with a vertex on a new cell since, are
+    // checked again: the triangulation faces among a face's points (and the cells on them)
+    // change only with new cells on those points. (cheese: 91 rounds, in which the scan of
+    // every face took half of the recovery's time.)
+    const std::size_t nv = dt_.points().size();
+    if (face_touched_.size() < nv) face_touched_.resize(nv, 1);
+    covered_.resize(faces_.size(), 0);
+    std::vector<std::uint8_t> dirty(faces_.size(), 0), on_dirty(nv, 0);
+    for (u32 g = 0; g < faces_.size(); ++g) dirty[g] = !covered_[g];
+    for (u32 v = 0; v < nv; ++v)
+      if (face_touched_[v]) for_each_face_of(v, [&](u32 g) { dirty[g] = 1; });
+    for (u32 v = 0; v < nv; ++v)
+      for_each_face_of(v, [&](u32 g) { on_dirty[v] |= dirty[g]; });
+    // The triangulation faces on each of those input faces.
     std::vector<std::vector<std::array<u32, 3>>> sub(faces_.size());
     const auto& cells = dt_.cells();
     for (u32 c = 0; c < cells.size(); ++c) {
@@ -309,14 +337,18 @@ class Recovery {
             f[k++] = cells[c].v[j];
             infinite |= cells[c].v[j] == Delaunay3::kInfinite;
           }
-        if (infinite) continue;
-        for (u32 g : faces_of(f[0]))
-          if (on_face(f[1], g) && on_face(f[2], g) && in_cover(c, i, g)) sub[g].push_back(f);
+        if (infinite || !on_dirty[f[0]] || !on_dirty[f[1]] || !on_dirty[f[2]]) continue;
+        for_each_face_of(f[0], [&](u32 g) {
+          if (dirty[g] && on_face(f[1], g) && on_face(f[2], g) && in_cover(c, i, g)) sub[g].push_back(f);
+        });
       }
     }
     std::vector<u32> uncovered;
-    for (u32 g = 0; g < faces_.size(); ++g)
-      if (!covered(g, sub[g])) uncovered.push_back(g);
+    for (u32 g = 0; g < faces_.size(); ++g) {
+      if (dirty[g]) covered_[g] = covered(g, sub[g]);
+      if (!covered_[g]) uncovered.push_back(g);
+    }
+    std::fill(face_touched_.begin(), face_touched_.end(), 0);
     if (uncovered.empty()) return false;
 
     // Vertex to cells, for the search of crossing edges.
@@ -446,6 +478,8 @@ class Recovery {
   std::vector<u32> star_;   // has_edge()'s scratch
   std::vector<std::uint8_t> touched_;  // per vertex: on a new cell since the last edge check
   u32 checked_points_ = 0;             // the vertices at the last edge check
+  std::vector<std::uint8_t> face_touched_;  // per vertex: on a new cell since the last face check
+  std::vector<std::uint8_t> covered_;       // per input face: covered at the last face check
   std::vector<std::uint8_t> axis_;  // per input face: the coordinate dropped in projections
   std::vector<Sign> axis_sign_;      // and the face's orientation in that projection
 };
