@@ -148,12 +148,15 @@ TEST(DelaunayMesh, NothingCollapsesOntoAPointMovedOffTheSurface) {
 // The third last resort: the interior points around a point that cannot move are moved to make
 // room for it. At the default floor's decades it is rarely needed; with a single floor of 1e-15
 // this prism over 40 random angles takes it (sliver removal off, for time). The points it moves
-// keep every tet positive: the mesh certifies, its surface kept.
+// keep every tet positive: the mesh certifies, its surface kept. (The prism of seed 4 took it
+// until conformity stopped trying other triangulations of a point's polygons at a floor; this
+// one takes it with refinement's former cap, 4 N_V + 1000.)
 TEST(DelaunayMesh, RoomMadeAroundAStuckPointKeepsTheMeshValid) {
-  const TriangleSoup s = test::random_fan_prism(40, 0.5, 4);
+  const TriangleSoup s = test::random_fan_prism(40, 0.3, 1);
   DelaunayMeshOptions o;
   o.placement_floor = 1e-15;
   o.improve_quality = 0;
+  o.max_refine_points = 4 * s.points.size() + 1000;
   const VolumeResult r = mesh_delaunay(s, o);
   EXPECT_GT(r.stats.at("steiner_stars_smoothed"), 0);
   expect_certified(s, r, "room made");
@@ -249,13 +252,13 @@ TEST(AftDelaunay, RandomFanPrismsAreClosedByTheAdvancingFront) {
   }
 }
 
-// A prism over 16 random points whose needles keep two Steiner points on its surface in every
+// A prism over 24 random points whose needles keep Steiner points on its surface in every
 // attempt: refused, or with split_surface a valid mesh whose boundary refines the surface.
 // (With placement_floor = 0, the recovery without its room-making: at the default an attempt
 // keeps the surface. And with the AFT's first round at 0.1, as before 0.05 became the default:
 // at 0.05 the AFT leaves a cavity that the recovery at floor 0 can take.)
 TEST(AftDelaunay, SplitSurfaceWhereNoAttemptKeepsIt) {
-  const TriangleSoup s = test::random_fan_prism(16, 0.5, 9);
+  const TriangleSoup s = test::random_fan_prism(24, 0.3, 1);
   AftOptions aft;
   aft.first_round_quality = 0.1;
   DelaunayMeshOptions at_once;

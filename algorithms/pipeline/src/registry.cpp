@@ -109,6 +109,7 @@ DelaunayMeshOptions delaunay_options(const Params& p) {
   o.quality_layers = int_in(p, "quality_layers", o.quality_layers, 0, 1000);
   o.accept_quality = non_negative(p, "accept_quality", o.accept_quality);
   o.refine_quality = non_negative(p, "refine_quality", o.refine_quality);
+  o.max_refine_points = static_cast<std::size_t>(int_in(p, "max_refine_points", 0, 0, 1 << 30));
   o.placement_floor = non_negative(p, "placement_floor", o.placement_floor);
   o.improve_quality = non_negative(p, "improve_quality", o.improve_quality);
   o.improve_passes = int_in(p, "improve_passes", o.improve_passes, 0, 1000);

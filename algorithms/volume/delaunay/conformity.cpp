@@ -258,9 +258,12 @@ class Conformity {
         options.emplace_back();
         if (!retriangulate(g, fan, options.back())) return fail(fails_.polygon);
       }
+      // Other triangulations only at the last level, anywhere valid: at a floor they placed
+      // 1,767 points of 111,685 on cheese, in 73% of its searches (ending below the floor).
       std::vector<std::size_t> pick(options.size(), 0);
       bool placed = false;
-      for (int tries = 0; tries < 32 && !placed; ++tries) {
+      const int max_tries = floor_ > 0 ? 2 : 32;
+      for (int tries = 0; tries < max_tries && !placed; ++tries) {
         wedges[w].new_faces.clear();
         for (std::size_t f = 0; f < options.size(); ++f)
           for (const auto& t : options[f][pick[f]]) wedges[w].new_faces.push_back(t);

@@ -92,16 +92,26 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
   const double t_recover = seconds_since(t0);
   rec.classify();
   const auto t_refine0 = std::chrono::steady_clock::now();
-  const std::size_t refined =
-      options.refine_quality > 0 ? rec.refine(options.refine_quality, options.max_refine_points
-                                                                         ? options.max_refine_points
-                                                                         : 4 * pts.size() + 1000)
-                                 : 0;
+  // Refinement's points are capped at N_V + 1000 unless the caller sets the cap: sliver removal
+  // collapses most of them again (cheese: 35,516 under 4 N_V + 1000 took sliver removal from
+  // 27 s to 38 s and q_min from 1.4e-3 to 6e-4). Where that leaves Steiner points on the
+  // surface the method runs again with 4 N_V + 1000: their room came from those points
+  // (hinge.stl: 3,392 of them, and none left on the surface; 1,608, and some left).
+  const std::size_t refine_cap = options.max_refine_points ? options.max_refine_points : pts.size() + 1000;
+  const std::size_t refined = options.refine_quality > 0 ? rec.refine(options.refine_quality, refine_cap) : 0;
   const double t_refine = seconds_since(t_refine0);
   const auto t_conform0 = std::chrono::steady_clock::now();
   Conformed conf = conform(rec, rec.inside_cells(), labels, options.placement_floor);
   const double t_conform = seconds_since(t_conform0);
   const std::size_t left = conf.left;
+  if (left > 0 && options.max_refine_points == 0 && refined == refine_cap) {
+    DelaunayMeshOptions more = options;
+    more.max_refine_points = 4 * pts.size() + 1000;
+    VolumeResult again = mesh_delaunay(surface, more);
+    again.stats["refinement_retried"] = 1;
+    again.stats["seconds"] = seconds_since(t0);
+    return again;
+  }
   TetMesh& m = conf.mesh;
   // Only a mesh that keeps the surface: the pipeline discards the others or, with
   // split_surface, keeps one whose worst tets lie flat on the points left, which no flip mends.

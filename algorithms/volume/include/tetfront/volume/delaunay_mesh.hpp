@@ -38,7 +38,7 @@ struct DelaunayMeshOptions {
   /// Delaunay refinement after recovery: circumcentres of inside tets with q_T below this are
   /// inserted where they take no surface face or edge (0: none, the paper's method).
   double refine_quality = 0.2;
-  std::size_t max_refine_points = 0;  ///< cap on refinement points (0: 4 N_V + 1000)
+  std::size_t max_refine_points = 0;  ///< cap on refinement points (0: N_V + 1000, then 4 N_V + 1000 where points stay on the surface)
   /// Boundary conformity recovery: the Steiner points are first moved off the surface only
   /// where the worst of their new tets reaches this, then a tenth of it, and so on down to
   /// 1e-15, then wherever their tets are valid, so that the points with room go before those
