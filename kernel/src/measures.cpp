@@ -20,7 +20,6 @@ V3 cross(const V3& a, const V3& b) {
 }
 double norm(const V3& a) { return std::sqrt(dot(a, a)); }
 
-
 }  // namespace
 
 double quality_exact_sign(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {

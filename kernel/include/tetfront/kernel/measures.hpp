@@ -57,20 +57,16 @@ class FaceQuality {
  public:
   FaceQuality(const Point3& a, const Point3& b, const Point3& c)
       : a_(a), ba_{b.x - a.x, b.y - a.y, b.z - a.z}, ca_{c.x - a.x, c.y - a.y, c.z - a.z},
-        b_(b), c_(c), ab3_(cube(a, b)), ac3_(cube(a, c)), bc3_(cube(b, c)) {}
+        b_(b), c_(c), ab3_(edge_cube(a, b)), ac3_(edge_cube(a, c)), bc3_(edge_cube(b, c)) {}
 
   double at(const Point3& x) const {
-    // In quality()'s order: ab, ac, ax, bc, bx, cx; V = (b - a) . ((c - a) x (x - a)) / 6.
-    const double sum = ab3_ + ac3_ + cube(a_, x) + bc3_ + cube(b_, x) + cube(c_, x);
-    if (sum == 0) return 0;
-    const Point3 w{x.x - a_.x, x.y - a_.y, x.z - a_.z};
-    const double cx = ca_.y * w.z - ca_.z * w.y, cy = ca_.z * w.x - ca_.x * w.z,
-                 cz = ca_.x * w.y - ca_.y * w.x;
-    const double v = (ba_.x * cx + ba_.y * cy + ba_.z * cz) / 6.0;
-    return 36.0 * std::sqrt(2.0) * v / sum;
+    // In quality()'s order: ab, ac, ax, bc, bx, cx.
+    return quality_from_cubes(a_, b_, c_, x,
+                              {ab3_, ac3_, edge_cube(a_, x), bc3_, edge_cube(b_, x), edge_cube(c_, x)});
   }
 
-  /// f.at(x) and g.at(x), each to its last bit: the same operations, in two lanes.
+  /// f.at(x) and g.at(x), each to its last bit: the operations of edge_cube() and
+  /// quality_from_cubes(), in the same order, in two lanes (b - a and c - a kept per face).
   static void at2(const FaceQuality& f, const FaceQuality& g, const Point3& x, double& qf, double& qg) {
 #if !defined(__SSE2__)
     qf = f.at(x);
@@ -109,11 +105,6 @@ class FaceQuality {
   }
 
  private:
-  static double cube(const Point3& p, const Point3& q) {  // edge_cube(p, q)
-    const double dx = q.x - p.x, dy = q.y - p.y, dz = q.z - p.z;
-    const double l = std::sqrt(dx * dx + dy * dy + dz * dz);
-    return l * l * l;
-  }
   Point3 a_, ba_, ca_, b_, c_;  ///< a corner, the edges from it, the other corners
   double ab3_, ac3_, bc3_;      ///< the cubes of the face's edge lengths
 };
