@@ -139,13 +139,9 @@ class Recovery {
   }
   /// The input faces a vertex lies on.
   std::vector<u32> faces_of(u32 v) const {
-    switch (kind_[v]) {
-      case Kind::Input: return vertex_faces_[v];
-      case Kind::OnEdge: return edge_faces_[owner_[v]];
-      case Kind::OnFace: return {owner_[v]};
-      case Kind::Interior: return {};
-    }
-    return {};
+    std::vector<u32> out;
+    for_each_face_of(v, [&](u32 g) { out.push_back(g); });
+    return out;
   }
   /// The input face that the triangle xyz lies on, or kNone.
   u32 face_of(u32 x, u32 y, u32 z) const {
