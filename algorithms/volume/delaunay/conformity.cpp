@@ -258,8 +258,9 @@ class Conformity {
         options.emplace_back();
         if (!retriangulate(g, fan, options.back())) return fail(fails_.polygon);
       }
-      // Other triangulations only at the last level, anywhere valid: at a floor they placed
-      // 1,767 points of 111,685 on cheese, in 73% of its searches (ending below the floor).
+      // Two triangulations at a floor, up to 32 only at the last level (anywhere valid): at a
+      // floor the others placed 1,767 points of 111,685 on cheese, in 73% of its searches
+      // (ending below the floor); one alone lost mpi.
       std::vector<std::size_t> pick(options.size(), 0);
       bool placed = false;
       const int max_tries = floor_ > 0 ? 2 : 32;
