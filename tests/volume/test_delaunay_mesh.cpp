@@ -147,12 +147,13 @@ TEST(DelaunayMesh, NothingCollapsesOntoAPointMovedOffTheSurface) {
 
 // The third last resort: the interior points around a point that cannot move are moved to make
 // room for it. At the default floor's decades it is rarely needed; with a single floor of 1e-15
-// this prism over 40 random angles takes it (sliver removal off, for time). The points it moves
-// keep every tet positive: the mesh certifies, its surface kept. (The prism of seed 4 took it
-// until conformity stopped trying other triangulations of a point's polygons at a floor; this
-// one takes it with refinement's former cap, 4 N_V + 1000.)
+// this prism over 32 random angles takes it (sliver removal off, for time). The points it moves
+// keep every tet positive: the mesh certifies, its surface kept. (Which prism takes it changes
+// with the rest of the method: seed 4 until conformity stopped trying other triangulations of a
+// point's polygons at a floor, then 40 angles of seed 1 with refinement's former cap, 4 N_V +
+// 1000, until recovery split edges where a point lies nearly on them.)
 TEST(DelaunayMesh, RoomMadeAroundAStuckPointKeepsTheMeshValid) {
-  const TriangleSoup s = test::random_fan_prism(40, 0.3, 1);
+  const TriangleSoup s = test::random_fan_prism(32, 0.3, 7);
   DelaunayMeshOptions o;
   o.placement_floor = 1e-15;
   o.improve_quality = 0;

@@ -276,29 +276,116 @@ class Recovery {
         const u32 a = pts[i].second, b = pts[i + 1].second;
         if (!changed(a, b) || has_edge(a, b)) continue;
         const double t0 = pts[i].first, t1 = pts[i + 1].first;
-        double t = 0.5 * (t0 + t1);
-        // Concentric shells: from an input vertex, split at a power of two, so that the splits
-        // of two edges meeting at a small angle at that vertex meet on common spheres.
-        const bool from0 = t0 == 0.0, from1 = t1 == 1.0;
-        if (from0 != from1 && len > 0) {
-          const double l = (t1 - t0) * len;
-          const double d = std::exp2(std::round(std::log2(0.5 * l)));
-          t = from0 ? t0 + d / len : t1 - d / len;
-        }
+        // Where a vertex or an edge's point that keeps ab out of the triangulation lies nearly
+        // on e, the split follows it; else the shells' rule.
+        double t = NAN;
+        const u32 w = encroacher(a, b);
+        if (w != kNone)
+          t = split_at(e, t0, t1, dt_.points()[w], meets(w, edges_[e][0]), meets(w, edges_[e][1]));
+        if (std::isnan(t)) t = shell_split(t0, t1, len);
         splits.push_back({e, t});
       }
     }
     std::fill(touched_.begin(), touched_.end(), 0);
     checked_points_ = static_cast<u32>(dt_.points().size());
-    for (const Split& s : splits) {
-      const Point3 p = lerp(dt_.points()[edges_[s.edge][0]], dt_.points()[edges_[s.edge][1]], s.t);
-      const u32 v = add_steiner(p, Kind::OnEdge, s.edge);
-      auto& pts = edge_points_[s.edge];
-      pts.insert(std::upper_bound(pts.begin(), pts.end(), std::make_pair(s.t, 0u),
-                                  [](const auto& a, const auto& b) { return a.first < b.first; }),
-                 {s.t, v});
-    }
+    for (const Split& s : splits) split_edge(s.edge, s.t);
     return !splits.empty();
+  }
+
+  /// Inserts the point at parameter t of input edge e.
+  void split_edge(u32 e, double t) {
+    const Point3 p = lerp(dt_.points()[edges_[e][0]], dt_.points()[edges_[e][1]], t);
+    const u32 v = add_steiner(p, Kind::OnEdge, e);
+    auto& pts = edge_points_[e];
+    pts.insert(std::upper_bound(pts.begin(), pts.end(), std::make_pair(t, 0u),
+                                [](const auto& a, const auto& b) { return a.first < b.first; }),
+               {t, v});
+  }
+
+  /// The split of subsegment (t0, t1) of input edge e (of length len) by the rule of
+  /// concentric shells: from an input vertex at a power of two, so that the splits of two edges
+  /// meeting at a small angle at that vertex meet on common spheres; else at the midpoint.
+  static double shell_split(double t0, double t1, double len) {
+    const bool from0 = t0 == 0.0, from1 = t1 == 1.0;
+    if (from0 == from1 || len <= 0) return 0.5 * (t0 + t1);
+    const double l = (t1 - t0) * len;
+    const double d = std::exp2(std::round(std::log2(0.5 * l)));
+    return from0 ? t0 + d / len : t1 - d / len;
+  }
+
+  /// Whether the input features of vertex w (its faces, or its edge or face) have input vertex v.
+  bool meets(u32 w, u32 v) const {
+    switch (kind_[w]) {
+      case Kind::Input:
+        for (u32 g : vertex_faces_[w])
+          if (faces_[g][0] == v || faces_[g][1] == v || faces_[g][2] == v) return true;
+        return false;
+      case Kind::OnEdge: return edges_[owner_[w]][0] == v || edges_[owner_[w]][1] == v;
+      case Kind::OnFace: {
+        const auto& f = faces_[owner_[w]];
+        return f[0] == v || f[1] == v || f[2] == v;
+      }
+      case Kind::Interior: return false;
+    }
+    return false;
+  }
+
+  /// Where to split subsegment (t0, t1) of input edge e that point q encroaches, for q nearly
+  /// on e's line (within 1e-3 of the subsegment's length: halving would take about ten splits
+  /// more before q is out of the way), or NaN. m0, m1: whether q's features meet e's first or
+  /// second vertex. On a feature that meets e at one vertex (an edge at a small angle to e
+  /// there), at q's distance from that vertex, so that the splits of both edges lie on common
+  /// spheres about it (the shells' rule, carried on past the first split); else at q's
+  /// projection on e (a vertex nearly on e). Both points then lie side by side, and neither
+  /// is in the way of the other's subsegments. (With 0.25 instead of 1e-3, cheese needed
+  /// 129,091 edge points instead of 111,514, and refinement's retry.)
+  double split_at(u32 e, double t0, double t1, const Point3& q, bool m0, bool m1) const {
+    const auto& P = dt_.points();
+    const Point3 &A = P[edges_[e][0]], &B = P[edges_[e][1]];
+    const double len = dist(A, B);
+    if (!(len > 0)) return NAN;
+    const double s = ((q.x - A.x) * (B.x - A.x) + (q.y - A.y) * (B.y - A.y) + (q.z - A.z) * (B.z - A.z)) / (len * len);
+    if (dist(q, lerp(A, B, s)) >= 1e-3 * (t1 - t0) * len) return NAN;
+    const double t = m0 == m1 ? s : m0 ? dist(q, A) / len : 1 - dist(q, B) / len;
+    const double margin = 1e-6 * (t1 - t0);
+    if (!(t > t0 + margin && t < t1 - margin)) return NAN;
+    const Point3 p = lerp(A, B, t);
+    for (double u : {t0, t1}) {
+      const Point3 x = lerp(A, B, u);
+      if (p.x == x.x && p.y == x.y && p.z == x.z) return NAN;
+    }
+    return t;
+  }
+
+  /// The input vertex or edge point of the cells around a or b that lies deepest in the ball
+  /// on diameter ab (the largest angle awb), or kNone. Called when ab is not a triangulation
+  /// edge. Points on faces are left to the shells' rule: a face point next to an edge at a
+  /// small angle to the face would be followed on the edge, at its distance, by a point that
+  /// makes the next face point as close again, a step of the gap further (1000 rounds in
+  /// Recovery.NearlyCollinearEdgesAreSplitOnCommonSpheres).
+  u32 encroacher(u32 a, u32 b) {
+    const auto& P = dt_.points();
+    u32 best = kNone;
+    double best_cos = 0;
+    auto scan = [&]() {
+      for (u32 c : star_)
+        for (u32 w : dt_.cells()[c].v) {
+          if (w == a || w == b || w == Delaunay3::kInfinite || kind_[w] == Kind::OnFace) continue;
+          const double cosine = angle_cos(P[a], P[w], P[b]);
+          if (cosine < best_cos) best_cos = cosine, best = w;
+        }
+    };
+    has_edge(a, b);  // star_: the cells around a
+    scan();
+    has_edge(b, a);
+    scan();
+    return best;
+  }
+  /// The cosine of the angle at w in the triangle a w b (1 when degenerate).
+  static double angle_cos(const Point3& a, const Point3& w, const Point3& b) {
+    const double ux = a.x - w.x, uy = a.y - w.y, uz = a.z - w.z, vx = b.x - w.x, vy = b.y - w.y, vz = b.z - w.z;
+    const double d = std::sqrt((ux * ux + uy * uy + uz * uz) * (vx * vx + vy * vy + vz * vz));
+    return d > 0 ? (ux * vx + uy * vy + uz * vz) / d : 1;
   }
 
   /// For every input face not covered by triangulation faces, a Steiner point where a crossing
