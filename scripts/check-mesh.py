@@ -10,6 +10,9 @@ MESH is the .vtu or .mesh that tetfront wrote, SURFACE the surface it was made f
   - every face is shared by at most two tets;
   - the boundary faces (faces of exactly one tet) are the surface's triangles, matched by
     coordinates (bit for bit), and each is oriented as in the surface (its tet lies behind it);
+    a polygon of an OFF surface (more than 3 vertices) is matched by the boundary faces on its
+    vertices alone: n - 2 of them, each facing the way the polygon does, their area vectors
+    adding up to the polygon's (Newell's), so that they tile it however it was cut;
   - the tets' volumes add up to the volume the surface encloses (relative 1e-9).
 Prints "q_min VALUE" (the minimum of the mesh's "quality" cell data over tets, or "-" if the file
 has none) and then one verdict line starting with "ok", "FAIL" or "PARTIAL" (the surface could not
@@ -65,13 +68,17 @@ def read_off(path):
     faces = lines[i + nv:i + nv + nf]
     if len(pts) != nv or len(faces) != nf:
         raise ReadError("truncated OFF file")
-    if any(int(ln[0]) != 3 for ln in faces):
-        raise ReadError("OFF face with other than 3 vertices")
-    tris = np.array([[int(x) for x in ln[1:4]] for ln in faces], dtype=np.int64).reshape(-1, 3)
-    return pts, tris
+    polys = []
+    for k, ln in enumerate(faces):
+        n = int(ln[0])
+        if n < 3 or len(ln) < n + 1:
+            raise ReadError(f"OFF face {k} has {n} vertices, or fewer indices than it says")
+        polys.append([int(x) for x in ln[1:n + 1]])
+    return pts, polys
 
 
 def read_surface(path):
+    """Points and faces (lists of vertex indices: triangles, or OFF's polygons)."""
     if path.lower().endswith(".off"):
         return read_off(path)
     try:
@@ -83,7 +90,8 @@ def read_surface(path):
     tris = [c.data for c in m.cells if c.type == "triangle"]
     if not tris:
         raise ReadError("meshio found no triangles in it")
-    return np.asarray(m.points, dtype=np.float64)[:, :3], np.concatenate(tris).astype(np.int64)
+    return (np.asarray(m.points, dtype=np.float64)[:, :3],
+            [list(t) for t in np.concatenate(tris).astype(np.int64)])
 
 
 def read_tets(path):
@@ -157,7 +165,7 @@ def check(mesh_path, surface_path):
 
     # The surface, matched to the mesh's vertices by exact coordinates.
     try:
-        spts, stris = read_surface(surface_path)
+        spts, sfaces = read_surface(surface_path)
     except (ReadError, OSError, ValueError) as e:
         msg = "; ".join(problems + notes)
         verdict = "FAIL" if problems else "PARTIAL"
@@ -176,11 +184,52 @@ def check(mesh_path, surface_path):
         print("FAIL " + "; ".join(problems))
         return 1
     to_mesh = np.array([index[p] for p in map(tuple, spts)], dtype=np.int64)
-    stri_m = to_mesh[stris]
+    if any(len(f) < 3 or min(f) < 0 or max(f) >= len(spts) for f in sfaces):
+        print("FAIL the surface has a face with a vertex index out of range")
+        return 1
+    stris = [f for f in sfaces if len(f) == 3]
+    spolys = [f for f in sfaces if len(f) > 3]
+    stri_m = to_mesh[np.array(stris, dtype=np.int64).reshape(-1, 3)]
     skeys = [tuple(k) for k in np.sort(stri_m, axis=1)]
     sset = set(skeys)
     missing = [k for k in skeys if k not in boundary]
-    extra = [k for k in boundary if k not in sset]
+
+    # Polygons: the boundary faces on a polygon's vertices alone, oriented outward (the tet
+    # behind), must be n - 2 triangles facing the polygon's way whose area vectors add up to
+    # the polygon's.
+    by_vertex = {}
+    for k in boundary:
+        for v in k:
+            by_vertex.setdefault(v, []).append(k)
+    on_poly, bad_poly = set(), []
+    outward = []  # the polygons' boundary faces, oriented outward, for the volume
+    for f in spolys:
+        vs = [int(to_mesh[v]) for v in f]
+        vset = set(vs)
+        cover = {k for v in vs for k in by_vertex.get(v, []) if set(k) <= vset}
+        P = pts[vs]
+        newell = np.cross(P, np.roll(P, -1, axis=0)).sum(axis=0) / 2
+        area = np.zeros(3)
+        facing = True
+        for k in cover:
+            t = np.array(k, dtype=np.int64)
+            det, bnd = orient(pts[t[None, 0]], pts[t[None, 1]], pts[t[None, 2]], pts[[boundary[k]]])
+            if det[0] < 0:
+                t = t[[0, 2, 1]]
+            a_vec = np.cross(pts[t[1]] - pts[t[0]], pts[t[2]] - pts[t[0]]) / 2
+            facing &= float(np.dot(a_vec, newell)) > 0
+            area += a_vec
+            outward.append(t)
+        scale = np.linalg.norm(newell)
+        if (len(cover) != len(vs) - 2 or not facing or not scale > 0
+                or np.linalg.norm(area - newell) > 1e-9 * scale or cover & on_poly):
+            bad_poly.append(vs)
+        on_poly |= cover
+    if bad_poly:
+        problems.append(f"{len(bad_poly)} surface polygons are not tiled by boundary faces on "
+                        f"their vertices (first near {tuple(pts[bad_poly[0]].mean(axis=0))})")
+
+    extra = [k for k in boundary if k not in sset and k not in on_poly]
     if missing:
         problems.append(f"{len(missing)} surface triangles are not boundary faces of the mesh")
     if extra:
@@ -199,9 +248,12 @@ def check(mesh_path, surface_path):
         if flipped:
             problems.append(f"{flipped} boundary faces face the wrong way")
 
-    # Volume: the surface's enclosed volume by the divergence theorem, about its centroid.
+    # Volume: the surface's enclosed volume by the divergence theorem, about its centroid (a
+    # polygon by its boundary faces, checked above to tile it).
     o = spts.mean(axis=0)
-    p, q, r = (spts[stris[:, k]] - o for k in range(3))
+    all_tris = np.concatenate([stri_m.reshape(-1, 3),
+                               np.array(outward, dtype=np.int64).reshape(-1, 3)])
+    p, q, r = (pts[all_tris[:, k]] - o for k in range(3))
     enclosed = float(np.sum(np.einsum("ij,ij->i", p, np.cross(q, r))) / 6)
     rel = abs(volume - enclosed) / max(abs(enclosed), np.finfo(float).tiny)
     if rel > 1e-9:
@@ -213,7 +265,8 @@ def check(mesh_path, surface_path):
         return 1
     print(f"ok {len(tets)} tets, all with positive volume"
           + (f" ({notes[0]})" if notes else "")
-          + f"; {len(boundary)} boundary faces = the surface's {len(stris)} triangles, oriented"
+          + f"; {len(boundary)} boundary faces = the surface's {len(stris)} triangles"
+          + (f" and {len(spolys)} polygons" if spolys else "") + ", oriented"
           f"; volume matches (relative {rel:.1g})")
     return 0
 

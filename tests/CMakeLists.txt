@@ -36,6 +36,9 @@ add_test(NAME cli.run_smoke
 add_test(NAME cli.commands
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.sh $<TARGET_FILE:tetfront>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/io ${CMAKE_BINARY_DIR}/test-results/cli)
+add_test(NAME cli.check_mesh
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_mesh_tests.sh $<TARGET_FILE:tetfront>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-results/check_mesh)
 
 add_executable(spatial_tests spatial/test_face_octree.cpp)
 target_include_directories(spatial_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
