@@ -21,7 +21,8 @@ or an unreadable mesh, 3 for PARTIAL.
 
 Run it with Debian's /usr/bin/python3 (python3-meshio, python3-numpy): the python3 first on PATH
 may be another interpreter. meshio cannot read every surface file tetfront can (COFF, OFF with
-comments, PLY with extra elements), so OFF is read here by a small reader of its own.
+comments, PLY with extra elements), so OFF and ASCII PLY are read here by small readers of its
+own.
 """
 import os
 import sys
@@ -77,10 +78,56 @@ def read_off(path):
     return pts, polys
 
 
+def read_ply_ascii(path):
+    """ASCII PLY: the vertex element's x, y, z and the face element's first list property; any
+    other element (edges, say, which meshio refuses) is skipped."""
+    with open(path, "r", encoding="latin-1") as f:
+        lines = f.read().split("\n")
+    if not lines or lines[0].strip() != "ply":
+        raise ReadError("not a PLY file")
+    elements, i = [], 1
+    while i < len(lines) and lines[i].strip() != "end_header":
+        t = lines[i].split()
+        if t and t[0] == "format" and t[1:2] != ["ascii"]:
+            raise ReadError(f"PLY format {t[1:2]} not handled by this checker")
+        if t and t[0] == "element":
+            elements.append((t[1], int(t[2]), []))
+        elif t and t[0] == "property" and elements:
+            elements[-1][2].append(("list", t[-1]) if t[1] == "list" else ("scalar", t[-1]))
+        i += 1
+    body = [ln.split() for ln in lines[i + 1:] if ln.strip()]
+    pts, faces, row = [], [], 0
+    for name, count, props in elements:
+        if row + count > len(body):
+            raise ReadError(f"truncated PLY file (element {name})")
+        for ln in body[row:row + count]:
+            values, k = {}, 0
+            for kind, prop in props:
+                if kind == "list":
+                    n = int(ln[k])
+                    values[prop] = [int(x) for x in ln[k + 1:k + 1 + n]]
+                    k += 1 + n
+                else:
+                    values[prop] = ln[k]
+                    k += 1
+            if name == "vertex":
+                pts.append([float(values[c]) for c in ("x", "y", "z")])
+            elif name == "face":
+                faces.append(next(v for (kind, _), v in zip(props, values.values()) if kind == "list"))
+        row += count
+    if not faces:
+        raise ReadError("no faces in the PLY file")
+    return np.array(pts, dtype=np.float64).reshape(-1, 3), faces
+
+
 def read_surface(path):
     """Points and faces (lists of vertex indices: triangles, or OFF's polygons)."""
     if path.lower().endswith(".off"):
         return read_off(path)
+    if path.lower().endswith(".ply"):
+        with open(path, "rb") as f:
+            if b"format ascii" in f.read(200):
+                return read_ply_ascii(path)
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
