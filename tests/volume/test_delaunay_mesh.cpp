@@ -106,39 +106,48 @@ TEST(DelaunayMesh, FanPrismsKeepTheirSurface) {
 }
 
 // Both last resorts, a collapse and a star meshed afresh, on a prism where a point has no room
-// when the points are moved wherever valid at once (placement_floor = 0). At the default floor
-// the points with room go first and neither is needed, and the worst tet before sliver removal
-// is better by orders of magnitude (three asked for here; 3.6e-15 -> 3.7e-9 with the floors
-// 1e-3 and 1e-7 only). Sliver removal, collapse first, then brings both near 5e-3.
+// when the points are moved wherever valid at once (placement_floor = 0); a few points stay on
+// the surface there, and the split mesh certifies as a refinement of it. At the default floor
+// the points with room go first, neither resort is needed, the surface is kept, and the worst
+// tet before sliver removal is better by orders of magnitude (three asked for here). Sliver
+// removal then brings it to 4e-3. (fan_prism(20, 2.0, 1, 0.4) until recovery split edges where
+// a point lies nearly on them: its points now all find room.)
 TEST(DelaunayMesh, LastResortsAndPlacementFloor) {
-  const TriangleSoup s = test::fan_prism(20, 2.0, 1, 0.4);
+  const TriangleSoup s = test::fan_prism(32, 3.0, 2, 0.4);
   DelaunayMeshOptions at_once;
   at_once.placement_floor = 0;
   const VolumeResult r0 = mesh_delaunay(s, at_once);
-  expect_certified(s, r0, "floor 0");
+  EXPECT_TRUE(r0.surface_split);
+  const Certificate c0 = certify_result(r0, s);
+  EXPECT_TRUE(c0.valid) << (c0.problems.empty() ? "" : c0.problems.front());
+  EXPECT_EQ(c0.off_surface, 0u);
   EXPECT_GT(r0.stats.at("steiner_collapsed"), 0);
   EXPECT_GT(r0.stats.at("steiner_stars_remeshed"), 0);
   const VolumeResult r = mesh_delaunay(s);
   expect_certified(s, r, "default floor");
   EXPECT_EQ(r.stats.at("steiner_collapsed"), 0);
   EXPECT_EQ(r.stats.at("steiner_stars_remeshed"), 0);
-  EXPECT_GT(r.stats.at("q_min_before_improve"), 1e3 * r0.stats.at("q_min_before_improve"));
+  // (A split result is not given to sliver removal: its mesh is the one before it.)
+  EXPECT_EQ(r0.stats.count("q_min_before_improve"), 0u);
+  EXPECT_GT(r.stats.at("q_min_before_improve"), 1e3 * quality_report(r0.mesh).q_min);
   EXPECT_GT(quality_report(r.mesh).q_min, 1e-3);
 }
 
-// A prism over 32 random points on the circle (tests/data/volume/random_prism_32.off; needles
-// in its caps), where some Steiner points stay on the surface. A point the conformity recovery
-// has moved off the surface is interior from then on: before, a later collapse could take a
-// neighbour on the same input edge onto it (the recovery still had it on that edge), and the
-// boundary got faces off the surface (the refinement certificate rejected the result). Now the
-// split result certifies.
-// (That is with placement_floor = 0; at the default floor every point comes off.)
+// A prism with needles in its caps where some Steiner points stay on the surface and one is
+// collapsed. A point the conformity recovery has moved off the surface is interior from then
+// on: before, a later collapse could take a neighbour on the same input edge onto it (the
+// recovery still had it on that edge), and the boundary got faces off the surface (the
+// refinement certificate rejected the result). Now the split result certifies.
+// (That is with placement_floor = 0; at the default floor every point comes off. The prism over
+// 32 random angles that showed it, tests/data/volume/random_prism_32.off, keeps its surface at
+// floor 0 since recovery splits edges where a point lies nearly on them.)
 TEST(DelaunayMesh, NothingCollapsesOntoAPointMovedOffTheSurface) {
-  const TriangleSoup s = read_surface(std::string(TETFRONT_TEST_DATA) + "/volume/random_prism_32.off");
+  const TriangleSoup s = test::fan_prism(40, 1.0, 0, 0.2);
   DelaunayMeshOptions at_once;
   at_once.placement_floor = 0;
   const VolumeResult r = mesh_delaunay(s, at_once);
   EXPECT_TRUE(r.surface_split);
+  EXPECT_GT(r.stats.at("steiner_collapsed"), 0);
   const Certificate c = certify_result(r, s);
   EXPECT_TRUE(c.valid) << (c.problems.empty() ? "" : c.problems.front());
   EXPECT_EQ(c.off_surface, 0u);
@@ -253,13 +262,14 @@ TEST(AftDelaunay, RandomFanPrismsAreClosedByTheAdvancingFront) {
   }
 }
 
-// A prism over 24 random points whose needles keep Steiner points on its surface in every
-// attempt: refused, or with split_surface a valid mesh whose boundary refines the surface.
+// A prism with needle fans in its caps (tests/data/io/good/needle_prism.off) that keeps Steiner
+// points on its surface in every attempt: refused, or with split_surface a valid mesh whose
+// boundary refines the surface.
 // (With placement_floor = 0, the recovery without its room-making: at the default an attempt
 // keeps the surface. And with the AFT's first round at 0.1, as before 0.05 became the default:
 // at 0.05 the AFT leaves a cavity that the recovery at floor 0 can take.)
 TEST(AftDelaunay, SplitSurfaceWhereNoAttemptKeepsIt) {
-  const TriangleSoup s = test::random_fan_prism(24, 0.3, 1);
+  const TriangleSoup s = test::fan_prism(28, 1.0, 0, 0.2);
   AftOptions aft;
   aft.first_round_quality = 0.1;
   DelaunayMeshOptions at_once;
@@ -283,10 +293,11 @@ TEST(AftDelaunay, SplitSurfaceWhereNoAttemptKeepsIt) {
 
 // A cavity mesh with points left on the cavity's faces between it and the AFT's tets splits
 // those faces on one side only: such an attempt is no split candidate (the merged mesh would not
-// conform); the pipeline takes another. A prism over 32 random angles, 1 high
-// (tests/data/volume/random_prism_32_tall.off), where the first split attempt was such a one.
+// conform); the pipeline takes another. (The prism over 32 random angles where the first split
+// attempt was such a one, tests/data/volume/random_prism_32_tall.off, keeps its surface at floor
+// 0 since recovery splits edges where a point lies nearly on them; this prism does not.)
 TEST(AftDelaunay, SplitSurfaceOnlyWhereTheMergedMeshConforms) {
-  const TriangleSoup s = read_surface(std::string(TETFRONT_TEST_DATA) + "/volume/random_prism_32_tall.off");
+  const TriangleSoup s = test::fan_prism(28, 2.0, 3, 0.2);
   DelaunayMeshOptions split;
   split.placement_floor = 0;  // at the default floor an attempt keeps the surface
   split.split_surface = true;

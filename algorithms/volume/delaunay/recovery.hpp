@@ -330,22 +330,25 @@ class Recovery {
     return false;
   }
 
-  /// Where to split subsegment (t0, t1) of input edge e that point q encroaches, for q nearly
-  /// on e's line (within 1e-3 of the subsegment's length: halving would take about ten splits
-  /// more before q is out of the way), or NaN. m0, m1: whether q's features meet e's first or
-  /// second vertex. On a feature that meets e at one vertex (an edge at a small angle to e
-  /// there), at q's distance from that vertex, so that the splits of both edges lie on common
-  /// spheres about it (the shells' rule, carried on past the first split); else at q's
-  /// projection on e (a vertex nearly on e). Both points then lie side by side, and neither
-  /// is in the way of the other's subsegments. (With 0.25 instead of 1e-3, cheese needed
-  /// 129,091 edge points instead of 111,514, and refinement's retry.)
+  /// Where to split subsegment (t0, t1) of input edge e that point q encroaches, or NaN (then
+  /// the shells' rule). m0, m1: whether q's features meet e's first or second vertex.
+  /// - On features that meet e at one vertex (an edge at an angle to e there): at q's distance
+  ///   from that vertex, so that the splits of both edges lie on common spheres about it, the
+  ///   shells' rule carried on past the first split. Halved instead, two edges at a small angle
+  ///   put each point in the way of the other edge's next subsegment (mpi_triang: 1000 rounds;
+  ///   prisms over random angles, their caps fans of needles: the Steiner cap).
+  /// - Else, for q nearly on e's line (within 1e-3 of the subsegment's length: a vertex nearly
+  ///   on e), at q's projection. (With this at 0.25 of the length, and face points followed
+  ///   too, cheese needed 129,091 edge points instead of 111,514, and refinement's retry.)
+  /// Either way both points lie side by side, and neither is in the way of the other's
+  /// subsegments.
   double split_at(u32 e, double t0, double t1, const Point3& q, bool m0, bool m1) const {
     const auto& P = dt_.points();
     const Point3 &A = P[edges_[e][0]], &B = P[edges_[e][1]];
     const double len = dist(A, B);
     if (!(len > 0)) return NAN;
     const double s = ((q.x - A.x) * (B.x - A.x) + (q.y - A.y) * (B.y - A.y) + (q.z - A.z) * (B.z - A.z)) / (len * len);
-    if (dist(q, lerp(A, B, s)) >= 1e-3 * (t1 - t0) * len) return NAN;
+    if (m0 == m1 && dist(q, lerp(A, B, s)) >= 1e-3 * (t1 - t0) * len) return NAN;
     const double t = m0 == m1 ? s : m0 ? dist(q, A) / len : 1 - dist(q, B) / len;
     const double margin = 1e-6 * (t1 - t0);
     if (!(t > t0 + margin && t < t1 - margin)) return NAN;
