@@ -110,8 +110,8 @@ TEST(DelaunayMesh, FanPrismsKeepTheirSurface) {
 // the surface there, and the split mesh certifies as a refinement of it. At the default floor
 // the points with room go first, neither resort is needed, the surface is kept, and the worst
 // tet before sliver removal is better by orders of magnitude (three asked for here). Sliver
-// removal then brings it to 4e-3. (fan_prism(20, 2.0, 1, 0.4) until recovery split edges where
-// a point lies nearly on them: its points now all find room.)
+// removal then brings it to 4e-3. (fan_prism(20, 2.0, 1, 0.4) until recovery split edges beside
+// the point in the way: its points now all find room.)
 TEST(DelaunayMesh, LastResortsAndPlacementFloor) {
   const TriangleSoup s = test::fan_prism(32, 3.0, 2, 0.4);
   DelaunayMeshOptions at_once;
@@ -139,8 +139,8 @@ TEST(DelaunayMesh, LastResortsAndPlacementFloor) {
 // recovery still had it on that edge), and the boundary got faces off the surface (the
 // refinement certificate rejected the result). Now the split result certifies.
 // (That is with placement_floor = 0; at the default floor every point comes off. The prism over
-// 32 random angles that showed it, tests/data/volume/random_prism_32.off, keeps its surface at
-// floor 0 since recovery splits edges where a point lies nearly on them.)
+// 32 random angles that showed it keeps its surface at floor 0 since recovery splits edges
+// beside the point in the way.)
 TEST(DelaunayMesh, NothingCollapsesOntoAPointMovedOffTheSurface) {
   const TriangleSoup s = test::fan_prism(40, 1.0, 0, 0.2);
   DelaunayMeshOptions at_once;
@@ -160,7 +160,7 @@ TEST(DelaunayMesh, NothingCollapsesOntoAPointMovedOffTheSurface) {
 // keep every tet positive: the mesh certifies, its surface kept. (Which prism takes it changes
 // with the rest of the method: seed 4 until conformity stopped trying other triangulations of a
 // point's polygons at a floor, then 40 angles of seed 1 with refinement's former cap, 4 N_V +
-// 1000, until recovery split edges where a point lies nearly on them.)
+// 1000, until recovery split edges beside the point in the way.)
 TEST(DelaunayMesh, RoomMadeAroundAStuckPointKeepsTheMeshValid) {
   const TriangleSoup s = test::random_fan_prism(32, 0.3, 7);
   DelaunayMeshOptions o;
@@ -293,9 +293,9 @@ TEST(AftDelaunay, SplitSurfaceWhereNoAttemptKeepsIt) {
 
 // A cavity mesh with points left on the cavity's faces between it and the AFT's tets splits
 // those faces on one side only: such an attempt is no split candidate (the merged mesh would not
-// conform); the pipeline takes another. (The prism over 32 random angles where the first split
-// attempt was such a one, tests/data/volume/random_prism_32_tall.off, keeps its surface at floor
-// 0 since recovery splits edges where a point lies nearly on them; this prism does not.)
+// conform); the pipeline takes another. (The prism over 32 random angles, 1 high, where the
+// first split attempt was such a one keeps its surface at floor 0 since recovery splits edges
+// beside the point in the way; this prism does not.)
 TEST(AftDelaunay, SplitSurfaceOnlyWhereTheMergedMeshConforms) {
   const TriangleSoup s = test::fan_prism(28, 2.0, 3, 0.2);
   DelaunayMeshOptions split;
