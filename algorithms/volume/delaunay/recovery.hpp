@@ -276,8 +276,8 @@ class Recovery {
         const u32 a = pts[i].second, b = pts[i + 1].second;
         if (!changed(a, b) || has_edge(a, b)) continue;
         const double t0 = pts[i].first, t1 = pts[i + 1].first;
-        // Where a vertex or an edge's point that keeps ab out of the triangulation lies nearly
-        // on e, the split follows it; else the shells' rule.
+        // Where the point that keeps ab out of the triangulation is an input vertex or an
+        // edge's point, the split may follow it (split_at); else the shells' rule.
         double t = NAN;
         const u32 w = encroacher(a, b);
         if (w != kNone)
