@@ -245,7 +245,7 @@ def check(mesh_path, surface_path):
     # behind), must be n - 2 triangles facing the polygon's way whose area vectors add up to
     # the polygon's.
     by_vertex = {}
-    for k in boundary:
+    for k in boundary if spolys else ():
         for v in k:
             by_vertex.setdefault(v, []).append(k)
     on_poly, bad_poly = set(), []
@@ -260,7 +260,7 @@ def check(mesh_path, surface_path):
         facing = True
         for k in cover:
             t = np.array(k, dtype=np.int64)
-            det, bnd = orient(pts[t[None, 0]], pts[t[None, 1]], pts[t[None, 2]], pts[[boundary[k]]])
+            det, _ = orient(pts[t[None, 0]], pts[t[None, 1]], pts[t[None, 2]], pts[[boundary[k]]])
             if det[0] < 0:
                 t = t[[0, 2, 1]]
             a_vec = np.cross(pts[t[1]] - pts[t[0]], pts[t[2]] - pts[t[0]]) / 2

@@ -361,8 +361,8 @@ class Recovery {
   }
 
   /// The input vertex or edge point of the cells around a or b that lies deepest in the ball
-  /// on diameter ab (the largest angle awb), or kNone. Called when ab is not a triangulation
-  /// edge. Points on faces are left to the shells' rule: a face point next to an edge at a
+  /// on diameter ab (the largest angle awb), or kNone. Called right after has_edge(a, b) found
+  /// no edge ab, so star_ holds the cells around a already. Points on faces are left to the shells' rule: a face point next to an edge at a
   /// small angle to the face would be followed on the edge, at its distance, by a point that
   /// makes the next face point as close again, a step of the gap further (1000 rounds in
   /// Recovery.NearlyCollinearEdgesAreSplitOnCommonSpheres).
@@ -378,9 +378,8 @@ class Recovery {
           if (cosine < best_cos) best_cos = cosine, best = w;
         }
     };
-    has_edge(a, b);  // star_: the cells around a
-    scan();
-    has_edge(b, a);
+    scan();          // the cells around a, from has_edge(a, b)
+    has_edge(b, a);  // star_: the cells around b
     scan();
     return best;
   }
