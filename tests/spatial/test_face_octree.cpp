@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ostream>
 #include <random>
 #include <vector>
 
@@ -82,6 +83,54 @@ TEST_P(FaceOctreeQueries, MatchBruteForce) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Coarser, FaceOctreeQueries, ::testing::Values(0, 1, 2));
+
+// The single-precision prefilter of a node's scan may pass extra faces but never drop one: balls
+// that touch exactly (distance r + R in exact arithmetic, dyadic coordinates) are found, far from
+// the origin, at small scales, and at scales where the prefilter is off, and faces just beyond
+// touching are not returned.
+struct Placement {
+  double offset, scale;
+};
+void PrintTo(const Placement& p, std::ostream* os) { *os << "offset " << p.offset << ", scale " << p.scale; }
+class FaceOctreeTouching : public ::testing::TestWithParam<Placement> {};
+
+TEST_P(FaceOctreeTouching, ExactContactIsKept) {
+  const auto [offset, scale] = GetParam();
+  auto rng = test::seeded_rng(43);
+  std::uniform_int_distribution<int> cell(0, 1023), rad(1, 64);
+  const Point3 lo{offset, offset, offset};
+  FaceOctree t(lo, 1024 * scale, 24, 2);
+  std::vector<Point3> centre;
+  std::vector<double> radius;
+  // Centres on a grid of spacing `scale` (dyadic steps from a dyadic offset: exact sums).
+  for (std::uint32_t f = 0; f < 3000; ++f) {
+    centre.push_back({offset + cell(rng) * scale, offset + cell(rng) * scale, offset + cell(rng) * scale});
+    radius.push_back(rad(rng) * scale / 16);
+    t.insert(f, centre.back(), radius.back());
+  }
+  std::size_t touching = 0, beyond = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const std::uint32_t f = static_cast<std::uint32_t>(k % centre.size());
+    const double q = rad(rng) * scale / 16;
+    const int axis = k % 3;
+    Point3 x = centre[f];
+    (axis == 0 ? x.x : axis == 1 ? x.y : x.z) += (k % 2 ? 1 : -1) * (q + radius[f]);
+    bool found = false;
+    t.query(x, q, [&](std::uint32_t g) { found = found || g == f; });
+    touching += found;
+    // Just beyond contact: the query radius one part in 2^30 short.
+    bool found_short = false;
+    t.query(x, q - (q + radius[f]) * 0x1p-30, [&](std::uint32_t g) { found_short = found_short || g == f; });
+    beyond += found_short;
+  }
+  EXPECT_EQ(touching, 2000u);
+  EXPECT_EQ(beyond, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Placements, FaceOctreeTouching,
+                         ::testing::Values(Placement{0, 0x1p-10}, Placement{0x1p20, 0x1p-10},
+                                           Placement{-0x1p30, 1.0}, Placement{0, 0x1p-40},
+                                           Placement{0x1p52, 0x1p10}));
 
 }  // namespace
 }  // namespace tetfront

@@ -21,11 +21,63 @@ int FaceOctree::level_of(double radius) const {
 }
 
 namespace {
+float round_up(double v) {
+  const float f = static_cast<float>(v);
+  return static_cast<double>(f) < v ? std::nextafter(f, INFINITY) : f;
+}
+// The lanes' relative margin, 2^-20: far above the float roundings it covers (see prefilter()).
+constexpr double kLaneGrowth = 1 + 0x1p-20;
+
 int child_index(const Point3& c, const Point3& lo, double half) {
   // Clamp to the root cell: a centre on or past the boundary goes to the nearest child.
   return (c.x >= lo.x + half ? 1 : 0) | (c.y >= lo.y + half ? 2 : 0) | (c.z >= lo.z + half ? 4 : 0);
 }
 }  // namespace
+
+FaceOctree::Lanes FaceOctree::empty_lanes() {
+  Lanes l;
+  l.x = l.y = l.z = F4{} + NAN;
+  l.r = F4{};
+  return l;
+}
+
+void FaceOctree::set_lane(Node& node, std::size_t slot) {
+  const Item& e = node.faces[slot];
+  Lanes& l = node.lanes[slot / 4];
+  const std::size_t k = slot % 4;
+  l.x[k] = static_cast<float>(e.centre.x);
+  l.y[k] = static_cast<float>(e.centre.y);
+  l.z[k] = static_cast<float>(e.centre.z);
+  l.r[k] = round_up(e.radius * kLaneGrowth);
+}
+
+void FaceOctree::clear_lane(Node& node, std::size_t slot) {
+  Lanes& l = node.lanes[slot / 4];
+  const std::size_t k = slot % 4;
+  l.x[k] = l.y[k] = l.z[k] = NAN;
+  l.r[k] = 0;
+}
+
+// Why the single-precision test never drops a face the exact one keeps, for d = |c - x| <=
+// r + R in exact arithmetic. Let M bound |coordinate| of c and x and r, R (centres and radii
+// inserted are tracked in max_abs_). Rounding c and x to float moves each difference by at most
+// 2^-24 2M, so the float differences' norm is at most d + 2^-23 sqrt(3) M, and the float sum of
+// squares exceeds that norm squared by a factor below 1 + 2^-21. The radii are rounded up from
+// R (1 + 2^-20) and (r + delta)(1 + 2^-20) with delta = 2^-20 M > 2^-23 sqrt(3) M, and their
+// float sum and square lose less than a factor 1 - 2^-22, so the float limit squared is at
+// least (r + R + delta)^2 (1 + 2^-21): the face passes. With M in [1e-12, 1e15] no square
+// overflows or leaves the normal range (delta^2 >= 1e-36); outside it the test is skipped.
+FaceOctree::Coarse FaceOctree::prefilter(const Point3& x, double r) const {
+  const double m = std::max({max_abs_, std::fabs(x.x), std::fabs(x.y), std::fabs(x.z), std::fabs(r)});
+  Coarse q;
+  if (!(m >= 1e-12 && m <= 1e15)) return q;  // also NaN
+  q.on = true;
+  q.x = static_cast<float>(x.x);
+  q.y = static_cast<float>(x.y);
+  q.z = static_cast<float>(x.z);
+  q.r = round_up((r + std::ldexp(m, -20)) * kLaneGrowth);
+  return q;
+}
 
 std::uint32_t FaceOctree::walk(const Point3& centre, int level, int delta, bool create) {
   std::uint32_t n = 0;
@@ -55,17 +107,29 @@ void FaceOctree::insert(std::uint32_t face, const Point3& centre, double radius,
   e.node = n;
   e.slot = static_cast<std::uint32_t>(nodes_[n].faces.size());
   e.level = static_cast<std::uint32_t>(level);
-  nodes_[n].faces.push_back({centre, radius, face, vertices});
+  Node& node = nodes_[n];
+  node.faces.push_back({centre, radius, face, vertices});
+  if (e.slot % 4 == 0) node.lanes.push_back(empty_lanes());
+  set_lane(node, e.slot);
+  max_abs_ = std::max({max_abs_, std::fabs(centre.x), std::fabs(centre.y), std::fabs(centre.z),
+                       std::fabs(radius)});
   ++size_;
 }
 
 void FaceOctree::remove(std::uint32_t face) {
   Entry& e = where_[face];
-  auto& list = nodes_[e.node].faces;
+  Node& node = nodes_[e.node];
+  auto& list = node.faces;
   const Point3 centre = list[e.slot].centre;
   list[e.slot] = list.back();
   where_[list[e.slot].face].slot = e.slot;
   list.pop_back();
+  if (e.slot < list.size()) set_lane(node, e.slot);
+  if (list.size() % 4 == 0) {
+    node.lanes.pop_back();
+  } else {
+    clear_lane(node, list.size());
+  }
   walk(centre, static_cast<int>(e.level), -1, false);
   e.node = kNone;
   --size_;

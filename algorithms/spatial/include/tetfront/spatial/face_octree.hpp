@@ -5,10 +5,15 @@
 // the query ball: O(log N + K).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <vector>
+
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
 
 #include "tetfront/kernel/types.hpp"
 
@@ -50,7 +55,7 @@ class FaceOctree {
   /// Calls visit(item) for every face with |centre - x| <= r + radius.
   template <class Visit>
   void query_items(const Point3& x, double r, Visit&& visit) const {
-    query_node(0, lo_, H_, x, r, visit);  // the root's own faces are tested one by one
+    query_node(0, lo_, H_, x, r, prefilter(x, r), visit);
   }
 
   /// The level of a face of radius R (exposed for tests).
@@ -58,12 +63,20 @@ class FaceOctree {
 
  private:
   static constexpr std::uint32_t kNone = 0xffffffffu;
+  /// Four faces' balls in single precision, one cache line: the prefilter of a node's scan.
+  /// Centres are rounded to nearest, radii up; an empty lane has NaN centres and fails.
+  using F4 = float __attribute__((vector_size(16)));
+  using I4 = int __attribute__((vector_size(16)));
+  struct alignas(64) Lanes {
+    F4 x, y, z, r;
+  };
   struct Node {
     std::array<std::uint32_t, 8> child;
     /// Faces in each child's subtree, kept here so that empty or distant children are skipped
     /// without touching their memory.
     std::array<std::uint32_t, 8> below{};
     std::vector<Item> faces;
+    std::vector<Lanes> lanes;  ///< faces[i]'s ball in lanes[i / 4], lane i % 4
     Node() { child.fill(kNone); }
   };
   struct Entry {
@@ -76,15 +89,56 @@ class FaceOctree {
     return v < lo ? lo - v : (v > lo + size ? v - (lo + size) : 0.0);
   }
 
+  /// A query's ball in single precision for the lanes' test, with the margin that makes it
+  /// conservative: every face the exact test passes passes this one (see prefilter()).
+  struct Coarse {
+    bool on = false;  ///< false: coordinates too large or too small, exact tests only
+    float x = 0, y = 0, z = 0, r = 0;
+  };
+  Coarse prefilter(const Point3& x, double r) const;
+
+  /// The exact test, |centre - x| <= r + radius in double precision.
+  static bool meets(const Item& e, const Point3& x, double r) {
+    const double ex = e.centre.x - x.x, ey = e.centre.y - x.y, ez = e.centre.z - x.z;
+    const double lim = r + e.radius;
+    return ex * ex + ey * ey + ez * ez <= lim * lim;
+  }
+
+  /// Calls visit(e) for every face of the node that meets the ball (x, r). Four faces at a time
+  /// pass the single-precision test first (a quarter of the instructions and a third of the
+  /// memory of the exact one); only those that pass are tested exactly, in slot order, so the
+  /// faces visited and their order are those of the exact test alone.
+  template <class Visit>
+  static void scan(const Node& node, const Point3& x, double r, const Coarse& q, Visit& visit) {
+    const std::size_t n = node.faces.size();
+    if (!q.on) {
+      for (const Item& e : node.faces)
+        if (meets(e, x, r)) visit(e);
+      return;
+    }
+    const F4 qx = F4{} + q.x, qy = F4{} + q.y, qz = F4{} + q.z, qr = F4{} + q.r;
+    for (std::size_t b = 0; b < node.lanes.size(); ++b) {
+      const Lanes& l = node.lanes[b];
+      const F4 dx = l.x - qx, dy = l.y - qy, dz = l.z - qz, lim = qr + l.r;
+      const I4 pass = dx * dx + dy * dy + dz * dz <= lim * lim;
+#if defined(__SSE__)
+      unsigned mask = static_cast<unsigned>(_mm_movemask_ps(reinterpret_cast<__m128>(pass)));
+#else
+      unsigned mask = (pass[0] & 1u) | (pass[1] & 2u) | (pass[2] & 4u) | (pass[3] & 8u);
+#endif
+      while (mask != 0) {
+        const std::size_t i = 4 * b + static_cast<std::size_t>(__builtin_ctz(mask));
+        mask &= mask - 1;
+        if (i < n && meets(node.faces[i], x, r)) visit(node.faces[i]);
+      }
+    }
+  }
+
   template <class Visit>
   void query_node(std::uint32_t n, const Point3& lo, double size, const Point3& x, double r,
-                  Visit& visit) const {
+                  const Coarse& q, Visit& visit) const {
     const Node& node = nodes_[n];
-    for (const Item& e : node.faces) {
-      const double ex = e.centre.x - x.x, ey = e.centre.y - x.y, ez = e.centre.z - x.z;
-      const double lim = r + e.radius;
-      if (ex * ex + ey * ey + ez * ez <= lim * lim) visit(e);
-    }
+    scan(node, x, r, q, visit);
     // Faces below a child have centres in its cell and radius <= its size times 2^-coarser
     // (a face sits `coarser` levels above its own). The children to visit are found first and
     // their memory prefetched, so that the cache misses of a large tree overlap instead of
@@ -103,19 +157,23 @@ class FaceOctree {
     }
     for (int k = 0; k < count; ++k) {
       const Node& c = nodes_[node.child[visit_list[k]]];
-      if (!c.faces.empty()) __builtin_prefetch(c.faces.data());
+      if (!c.lanes.empty()) __builtin_prefetch(c.lanes.data());
     }
     for (int k = 0; k < count; ++k) {
       const int i = visit_list[k];
       const Point3 clo{lo.x + (i & 1 ? half : 0), lo.y + (i & 2 ? half : 0),
                        lo.z + (i & 4 ? half : 0)};
-      query_node(node.child[i], clo, half, x, r, visit);
+      query_node(node.child[i], clo, half, x, r, q, visit);
     }
   }
 
   /// Walks from the root to the cell of `centre` at `level`, adding delta to the face counts on
   /// the way and creating missing nodes when asked; returns that cell's node.
   std::uint32_t walk(const Point3& centre, int level, int delta, bool create);
+  static Lanes empty_lanes();
+  /// Writes faces[slot]'s ball into its lane, or empties the lane.
+  static void set_lane(Node& node, std::size_t slot);
+  static void clear_lane(Node& node, std::size_t slot);
 
   Point3 lo_;
   double H_;
@@ -125,6 +183,7 @@ class FaceOctree {
   std::vector<Node> nodes_;
   std::vector<Entry> where_;
   std::size_t size_ = 0;
+  double max_abs_ = 0;  ///< the largest |coordinate| of any centre inserted (the lanes' margin)
 };
 
 }  // namespace tetfront
