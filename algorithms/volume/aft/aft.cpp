@@ -121,13 +121,12 @@ class Aft {
       return x;
     };
     std::vector<std::uint32_t> live;
-    for (std::uint32_t g = 0; g < front_.face_count(); ++g) {
+    front_.for_each_live([&](std::uint32_t g) {
       const aft::FaceRec& f = front_.face(g);
-      if (!f.alive) continue;
       live.push_back(g);
       parent[root(f.v[1])] = root(f.v[0]);
       parent[root(f.v[2])] = root(f.v[0]);
-    }
+    });
     std::unordered_map<std::uint32_t, std::size_t> index;
     std::vector<std::vector<std::uint32_t>> out;
     for (std::uint32_t g : live) {
@@ -286,46 +285,44 @@ class Aft {
   /// Takes out every tet with a vertex within `layers` tet layers of the front; with layers = 0
   /// only the tets on the other side of the front's faces.
   void remove_tets_around_front(int layers) {
-    if (vertex_tets_.size() < points_.size()) vertex_tets_.resize(points_.size());
-    if (layers == 0) {
-      std::vector<std::uint32_t> doomed;
-      for (std::uint32_t g = 0; g < front_.face_count(); ++g) {
-        const aft::FaceRec& f = front_.face(g);
-        if (!f.alive) continue;
-        for (std::uint32_t t : vertex_tets_[f.v[0]]) {
-          const auto& T = mesh_.tets[t];
-          auto has = [&](std::uint32_t v) {
-            return T[0].value == v || T[1].value == v || T[2].value == v || T[3].value == v;
-          };
-          if (has(f.v[1]) && has(f.v[2])) doomed.push_back(t);
-        }
-      }
-      std::sort(doomed.begin(), doomed.end());
-      doomed.erase(std::unique(doomed.begin(), doomed.end()), doomed.end());
-      for (std::uint32_t t : doomed) remove_tet(t);
-      return;
-    }
-    std::vector<std::uint32_t> ring;
-    std::vector<char> in_ring(points_.size(), 0);
-    for (std::uint32_t g = 0; g < front_.face_count(); ++g)
-      if (front_.face(g).alive)
-        for (std::uint32_t v : front_.face(g).v)
-          if (!in_ring[v]) in_ring[v] = 1, ring.push_back(v);
+    // Passes over the tets in order (no vertex-to-tet lists: kept up to date they cost four
+    // list insertions per tet, most of them cache misses on large fronts, and built for a
+    // repair they cost more). joined[v]: 1 + the layer at which v joined the ring, 0 if not in
+    // it; the front's vertices are layer 0.
+    std::vector<std::uint32_t> joined(points_.size(), 0);
+    front_.for_each_live([&](std::uint32_t g) {
+      for (std::uint32_t v : front_.face(g).v) joined[v] = 1;
+    });
     std::vector<std::uint32_t> doomed;
-    std::vector<char> is_doomed(tets_alive_.size(), 0);
-    for (int layer = 0; layer < layers; ++layer) {
-      const std::size_t n = ring.size();
-      for (std::size_t i = 0; i < n; ++i)
-        for (std::uint32_t t : vertex_tets_[ring[i]]) {
+    if (layers == 0) {
+      for (std::uint32_t t = 0; t < mesh_.tets.size(); ++t) {
+        if (!tets_alive_[t]) continue;
+        const auto& T = mesh_.tets[t];
+        if ((joined[T[0].value] != 0) + (joined[T[1].value] != 0) + (joined[T[2].value] != 0) +
+                (joined[T[3].value] != 0) < 3)
+          continue;
+        for (const auto& l : kTetFaces)
+          if (front_.find(T[l[0]].value, T[l[1]].value, T[l[2]].value) != FrontState::kNone) {
+            doomed.push_back(t);
+            break;
+          }
+      }
+    } else {
+      std::vector<char> is_doomed(tets_alive_.size(), 0);
+      for (std::uint32_t layer = 0; layer < static_cast<std::uint32_t>(layers); ++layer)
+        for (std::uint32_t t = 0; t < mesh_.tets.size(); ++t) {
           if (!tets_alive_[t] || is_doomed[t]) continue;
+          const auto& T = mesh_.tets[t];
+          auto in = [&](VertexId w) { return joined[w.value] != 0 && joined[w.value] <= layer + 1; };
+          if (!(in(T[0]) || in(T[1]) || in(T[2]) || in(T[3]))) continue;
           is_doomed[t] = 1;
           doomed.push_back(t);
-          for (VertexId w : mesh_.tets[t])
-            if (!in_ring[w.value]) in_ring[w.value] = 1, ring.push_back(w.value);
+          for (VertexId w : T)
+            if (joined[w.value] == 0) joined[w.value] = layer + 2;
         }
+      std::sort(doomed.begin(), doomed.end());
     }
-    std::sort(doomed.begin(), doomed.end());  // deterministic order
-    for (std::uint32_t t : doomed) remove_tet(t);
+    for (std::uint32_t t : doomed) remove_tet(t);  // in tet order: deterministic
   }
 
   /// Takes tet t out of the mesh: it becomes part of the region to mesh.
@@ -345,10 +342,6 @@ class Aft {
       }
     }
     tets_alive_[t] = 0;
-    for (VertexId w : T) {
-      auto& list = vertex_tets_[w.value];
-      list.erase(std::find(list.begin(), list.end(), t));
-    }
     ++stats_.tets_removed;
   }
 
@@ -685,11 +678,8 @@ class Aft {
   void add_tet(std::uint32_t fid, std::uint32_t a, std::uint32_t b, std::uint32_t c,
                std::uint32_t d, const std::array<std::uint32_t, 3>* closing = nullptr) {
     Timer timer(o_.profile, stats_.t_update);
-    const std::uint32_t t = static_cast<std::uint32_t>(mesh_.tets.size());
     mesh_.tets.push_back({VertexId(a), VertexId(c), VertexId(b), VertexId(d)});
     tets_alive_.push_back(1);
-    if (vertex_tets_.size() < points_.size()) vertex_tets_.resize(points_.size());
-    for (std::uint32_t v : {a, b, c, d}) vertex_tets_[v].push_back(t);
     front_.remove(fid);
     const auto side = sides(a, b, c, d);
     for (int i = 0; i < 3; ++i) {
@@ -725,12 +715,11 @@ class Aft {
       r.mesh.region.push_back(1);
     }
     std::unordered_set<FaceKey, FaceKeyHash> left;
-    for (std::uint32_t g = 0; g < front_.face_count(); ++g) {
+    front_.for_each_live([&](std::uint32_t g) {
       const aft::FaceRec& f = front_.face(g);
-      if (!f.alive) continue;
       left.insert(face_key(f.v));
       r.leftover.triangles.push_back({{use(f.v[0]), use(f.v[1]), use(f.v[2])}, f.label});
-    }
+    });
     // The input faces the tets took are the mesh's boundary, with their labels.
     for (const auto& [key, label] : input_boundary_)
       if (!left.count(face_key(key)))
@@ -767,7 +756,6 @@ class Aft {
   std::size_t front_budget_ = 0;  ///< front faces at most (0: no such limit)
   std::size_t input_points_ = 0;
   std::vector<char> tets_alive_;
-  std::vector<std::vector<std::uint32_t>> vertex_tets_;
   std::vector<std::uint32_t> seen_;  ///< per vertex, the step that last looked at it as a candidate
   std::vector<FaceOctree::Item> near_;  ///< the front faces near the current one (copies)
   std::vector<Candidate> candidates_;

@@ -5,7 +5,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <queue>
 #include <vector>
 
 #include "tetfront/kernel/types.hpp"
@@ -50,12 +49,11 @@ class FrontState {
   /// Room for the input: its points and faces (the front then grows with few reallocations).
   void reserve(std::size_t points, std::size_t faces) {
     faces_.reserve(faces);
+    live_.reserve(faces);
     by_vertices_.reserve(faces);
     vertex_faces_.reserve(points + points / 2);
     vertex_faces_.resize(points);
-    std::vector<HeapItem> room;
-    room.reserve(faces);
-    heap_ = decltype(heap_)(std::greater<HeapItem>(), std::move(room));
+    heap_.reserve(faces);
   }
 
   std::uint32_t add(std::array<std::uint32_t, 3> v, int label, bool original) {
@@ -81,8 +79,10 @@ class FrontState {
       free_.pop_back();
       f.generation = faces_[id].generation + 1;
       faces_[id] = f;
+      live_[id] = 1;
     } else {
       faces_.push_back(f);
+      live_.push_back(1);
     }
     by_vertices_.set(face_key(v), id);
     octree_.insert(id, f.centre, f.radius, v);
@@ -98,6 +98,7 @@ class FrontState {
   void remove(std::uint32_t id) {
     FaceRec& f = faces_[id];
     f.alive = false;
+    live_[id] = 0;
     by_vertices_.erase(face_key(f.v));
     octree_.remove(id);
     for (std::uint32_t x : f.v) {
@@ -125,19 +126,24 @@ class FrontState {
   }
   /// A new round: clear the visited marks and rebuild the heap from the live faces.
   void new_round() {
-    heap_ = {};
-    for (std::uint32_t id = 0; id < faces_.size(); ++id)
-      if (faces_[id].alive) {
-        faces_[id].visited = false;
-        heap_.push({key(faces_[id]), id, faces_[id].generation});
-      }
+    heap_.clear();
+    for_each_live([&](std::uint32_t id) {
+      faces_[id].visited = false;
+      heap_.push({key(faces_[id]), id, faces_[id].generation});
+    });
   }
 
   FaceRec& face(std::uint32_t id) { return faces_[id]; }
   const FaceRec& face(std::uint32_t id) const { return faces_[id]; }
   std::size_t alive() const { return alive_; }
   std::size_t max_alive() const { return max_alive_; }  ///< the largest the front has been
-  std::size_t face_count() const { return faces_.size(); }
+  /// Calls visit(id) for every live face, in id order. It reads a byte per slot, not the
+  /// records: the slots are the largest the front has been, the live faces at a repair a few.
+  template <class Visit>
+  void for_each_live(Visit&& visit) const {
+    for (std::uint32_t id = 0; id < live_.size(); ++id)
+      if (live_[id]) visit(id);
+  }
   const std::vector<std::uint32_t>& faces_at(std::uint32_t v) const { return vertex_faces_[v]; }
   bool on_front(std::uint32_t v) const { return v < vertex_faces_.size() && !vertex_faces_[v].empty(); }
   const FaceOctree& octree() const { return octree_; }
@@ -163,12 +169,68 @@ class FrontState {
     std::uint32_t id, generation;
     bool operator>(const HeapItem& o) const { return key != o.key ? key > o.key : id > o.id; }
   };
+  /// A min-heap with four children per entry, the four in one cache line: a sift-down reads one
+  /// line per level and has half the levels of a binary heap (on cube_u_m107 the heap holds
+  /// some 10^5 entries, and its lower levels are cache misses). Entries are ordered by (key, id),
+  /// and only a stale entry can tie with another, so the live faces come out in the same order
+  /// from any correct heap.
+  class QuadHeap {
+   public:
+    void reserve(std::size_t n) { lines_.reserve((n + kPad) / 4 + 1); }
+    void clear() {
+      lines_.clear();
+      size_ = 0;
+    }
+    bool empty() const { return size_ == 0; }
+    const HeapItem& top() const { return at(0); }
+    void push(const HeapItem& x) {
+      std::size_t i = size_++;
+      if ((i + kPad) / 4 >= lines_.size()) lines_.emplace_back();
+      while (i > 0) {
+        const std::size_t parent = (i - 1) / 4;
+        if (!(at(parent) > x)) break;
+        at(i) = at(parent);
+        i = parent;
+      }
+      at(i) = x;
+    }
+    void pop() {
+      const HeapItem x = at(--size_);
+      if (size_ == 0) return;
+      std::size_t i = 0;
+      for (;;) {
+        const std::size_t first = 4 * i + 1;
+        if (first >= size_) break;
+        const std::size_t last = std::min(first + 4, size_);
+        std::size_t best = first;
+        for (std::size_t c = first + 1; c < last; ++c)
+          if (at(best) > at(c)) best = c;
+        if (!(x > at(best))) break;
+        at(i) = at(best);
+        i = best;
+      }
+      at(i) = x;
+    }
+
+   private:
+    // Entry i sits at position i + 3, so that the children 4i + 1 .. 4i + 4 of entry i fill
+    // the line of positions 4(i + 1) .. 4(i + 1) + 3.
+    static constexpr std::size_t kPad = 3;
+    struct alignas(64) Line {
+      HeapItem e[4];
+    };
+    HeapItem& at(std::size_t i) { return lines_[(i + kPad) / 4].e[(i + kPad) % 4]; }
+    const HeapItem& at(std::size_t i) const { return lines_[(i + kPad) / 4].e[(i + kPad) % 4]; }
+    std::vector<Line> lines_;
+    std::size_t size_ = 0;
+  };
   std::vector<Point3>& points_;
   std::vector<FaceRec> faces_;
+  std::vector<std::uint8_t> live_;  ///< faces_[id].alive, packed for the scans
   FaceTable by_vertices_;
   std::vector<std::uint32_t> free_;  ///< dead face slots
   std::vector<std::vector<std::uint32_t>> vertex_faces_;
-  std::priority_queue<HeapItem, std::vector<HeapItem>, std::greater<HeapItem>> heap_;
+  QuadHeap heap_;
   FaceOctree octree_;
   Point3 lo_;
   double H_;
