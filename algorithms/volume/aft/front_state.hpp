@@ -9,25 +9,28 @@
 
 #include "tetfront/kernel/types.hpp"
 #include "face_table.hpp"
+#include "vertex_faces.hpp"
 #include "tetfront/mesh/face_key.hpp"
 #include "tetfront/spatial/face_octree.hpp"
 
 namespace tetfront::aft {
 
-struct FaceRec {
+struct alignas(16) FaceRec {
+  // What the look-ups of the faces around a vertex read (v, h, and the heap's alive, visited and
+  // generation) comes first, within 40 bytes of 80: mostly one cache line per face.
   std::array<std::uint32_t, 3> v;
   int label;
-  bool alive = true;
-  bool original = false;  ///< an input face: when it leaves the front it is mesh boundary
-  bool visited = false;
-  double area = 0;
-  Point3 centre{};
-  double radius = 0;
   double h = 0;  ///< the size field at the face (set by the method)
   /// The face's quality thresholds are the round's times this (set by the method): below 1 on
   /// faces whose own shape caps the quality of every tet on them (needles of the input).
   double scale = 1;
+  bool alive = true;
+  bool original = false;  ///< an input face: when it leaves the front it is mesh boundary
+  bool visited = false;
   std::uint32_t generation = 0;  ///< bumped when the slot is reused (stale heap entries)
+  double area = 0;
+  Point3 centre{};
+  double radius = 0;
 };
 
 /// (a, b, c) is a cyclic rotation of f, i.e. the same oriented face.
@@ -87,8 +90,7 @@ class FrontState {
     by_vertices_.set(face_key(v), id);
     octree_.insert(id, f.centre, f.radius, v);
     for (std::uint32_t x : v) {
-      if (x >= vertex_faces_.size()) vertex_faces_.resize(x + 1);
-      vertex_faces_[x].push_back(id);
+      vertex_faces_.push(x, id);
     }
     heap_.push({key(f), id, f.generation});
     max_alive_ = std::max(max_alive_, ++alive_);
@@ -101,10 +103,7 @@ class FrontState {
     live_[id] = 0;
     by_vertices_.erase(face_key(f.v));
     octree_.remove(id);
-    for (std::uint32_t x : f.v) {
-      auto& list = vertex_faces_[x];
-      list.erase(std::find(list.begin(), list.end(), id));
-    }
+    for (std::uint32_t x : f.v) vertex_faces_.erase(x, id);
     free_.push_back(id);
     --alive_;
   }
@@ -144,8 +143,8 @@ class FrontState {
     for (std::uint32_t id = 0; id < live_.size(); ++id)
       if (live_[id]) visit(id);
   }
-  const std::vector<std::uint32_t>& faces_at(std::uint32_t v) const { return vertex_faces_[v]; }
-  bool on_front(std::uint32_t v) const { return v < vertex_faces_.size() && !vertex_faces_[v].empty(); }
+  std::span<const std::uint32_t> faces_at(std::uint32_t v) const { return vertex_faces_.at(v); }
+  bool on_front(std::uint32_t v) const { return !vertex_faces_.empty(v); }
   const FaceOctree& octree() const { return octree_; }
 
  private:
@@ -229,7 +228,7 @@ class FrontState {
   std::vector<std::uint8_t> live_;  ///< faces_[id].alive, packed for the scans
   FaceTable by_vertices_;
   std::vector<std::uint32_t> free_;  ///< dead face slots
-  std::vector<std::vector<std::uint32_t>> vertex_faces_;
+  VertexFaces vertex_faces_;
   QuadHeap heap_;
   FaceOctree octree_;
   Point3 lo_;
