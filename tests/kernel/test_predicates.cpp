@@ -192,6 +192,52 @@ TEST(Predicates, InsphereNearDegenerate) {
 
 // Shewchuk's classic stress: a grid of points one ulp apart near a line or a plane through
 // distant points, where the plain double determinant gets most signs wrong.
+// filter::orient3d(filter::plane(p, q, r), x): the plane set up once, tested against many
+// points. Wherever it is certain it must be the oracle's sign, on random points, points within
+// ulps of the plane, and mixed magnitudes; on random points it decides as often as the direct
+// filter.
+TEST(Predicates, PlaneFilterIsSound) {
+  auto rng = seeded_rng(12);
+  std::size_t certain = 0, direct_certain = 0, wrong = 0, cases = 0;
+  auto one = [&](const Point3& p, const Point3& q, const Point3& r, const Point3& x) {
+    const filter::Filtered f = filter::orient3d(filter::plane(p, q, r), x);
+    ++cases;
+    direct_certain += filter::orient3d(p, q, r, x) != filter::Filtered::Uncertain;
+    if (f == filter::Filtered::Uncertain) return;
+    ++certain;
+    const Sign truth = oracle_orient3d(p, q, r, x);
+    if (static_cast<int>(f) != static_cast<int>(truth) && ++wrong <= 5)
+      ADD_FAILURE() << "plane filter " << int(f) << ", oracle " << truth << " at " << hex(p)
+                    << hex(q) << hex(r) << hex(x);
+  };
+  for (std::size_t i = 0; i < 200'000; ++i)
+    one(random3(rng), random3(rng), random3(rng), random3(rng));
+  EXPECT_GE(certain, direct_certain - direct_certain / 10000);  // as sharp on random points
+  for (std::size_t i = 0; i < 200'000; ++i) {
+    const auto p = finish(rng, near_plane(rng, 4));
+    one(p[0], p[1], p[2], p[3]);
+  }
+  const Point3 b3{12, 12, 12}, c3{24, 24, 24.5}, d3{-3, 7, 12};
+  const Point3 m{(b3.x + c3.x) / 2, (b3.y + c3.y) / 2, (b3.z + c3.z) / 2};
+  for (int i = 0; i < 256; ++i)
+    for (int j = 0; j < 256; ++j) one(b3, c3, d3, {ulps(m.x, i - 128), ulps(m.y, j - 128), m.z});
+  for (int i = 0; i < 20000; ++i) {
+    auto mag = [&] {
+      static constexpr int kE[] = {-1060, -700, -500, -300, -150, -30, 0, 30, 150, 300, 500, 700};
+      return std::ldexp(uniform(rng, -1, 1), kE[uniform_int(rng, 0, 11)]);
+    };
+    Point3 p[4];
+    for (auto& x : p) x = {mag(), mag(), mag()};
+    if (i % 3 == 0)
+      for (auto& x : p) x.z = p[0].z;
+    one(p[0], p[1], p[2], p[3]);
+  }
+  std::cout << "[ tally    ] plane filter: " << cases << " cases, " << certain << " certain ("
+            << direct_certain << " by the direct filter), " << wrong << " wrong\n";
+  EXPECT_EQ(wrong, 0u);
+  EXPECT_GT(cases - certain, 10000u) << "the near-degenerate cases should reach the uncertain band";
+}
+
 TEST(Predicates, UlpGridAroundLineAndPlane) {
   std::size_t cases = 0, mismatches = 0;
   const Point2 b2{12, 12}, c2{24, 24};

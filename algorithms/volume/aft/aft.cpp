@@ -544,7 +544,7 @@ class Aft {
   /// `box_filter` its bounding box is unbounded, so no face is skipped for a disjoint box (the
   /// stars test so: with failsafe predicates that keeps their uncertain answers as they were).
   struct Probe {
-    Vertex va, vb, vc, vd;
+    TetrahedronConflicts<Policy> tet;  ///< the tet (a, c, b, d), its face planes set up
     Point3 centre, lo, hi;
     double radius;
   };
@@ -552,7 +552,7 @@ class Aft {
               const Point3& pd, bool box_filter = true) const {
     const Point3 &pa = points_[a], &pb = points_[b], &pc = points_[c];
     const Ball s = ball(pa, pb, pc, pd);
-    Probe t{vertex(a, pa), vertex(b, pb), vertex(c, pc), vertex(d, pd), s.c,
+    Probe t{{vertex(a, pa), vertex(c, pc), vertex(b, pb), vertex(d, pd)}, s.c,
             {-INFINITY, -INFINITY, -INFINITY}, {INFINITY, INFINITY, INFINITY}, std::sqrt(s.r2)};
     if (box_filter) {
       t.lo = {std::min({pa.x, pb.x, pc.x, pd.x}), std::min({pa.y, pb.y, pc.y, pd.y}),
@@ -573,8 +573,7 @@ class Aft {
         std::max({x0.z, x1.z, x2.z}) < t.lo.z || std::min({x0.z, x1.z, x2.z}) > t.hi.z)
       return false;
     ++stats_.conflict_tests;
-    return tetrahedron_triangle_conflict<Policy>(t.va, t.vc, t.vb, t.vd, vertex(g.v[0], x0),
-                                                 vertex(g.v[1], x1), vertex(g.v[2], x2));
+    return t.tet(vertex(g.v[0], x0), vertex(g.v[1], x1), vertex(g.v[2], x2));
   }
 
   bool suitable(std::uint32_t fid, std::uint32_t a, std::uint32_t b, std::uint32_t c,

@@ -87,6 +87,13 @@ struct Exact {
   static SignSet orient3d(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
     return SignSet::of(tetfront::orient3d(a, b, c, d));
   }
+  /// orient3d(a, b, c, x), with s = filter::plane(a, b, c).
+  static SignSet orient3d(const filter::Plane& s, const Point3& a, const Point3& b,
+                          const Point3& c, const Point3& x) {
+    Sign o;
+    if (detail::decided(filter::orient3d(s, x), PredicateKind::Orient3d, o)) return SignSet::of(o);
+    return SignSet::of(orient3d_exact(a, b, c, x));
+  }
 };
 
 struct Failsafe {
@@ -100,6 +107,10 @@ struct Failsafe {
   }
   static SignSet orient3d(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
     return from(filter::orient3d(a, b, c, d));
+  }
+  static SignSet orient3d(const filter::Plane& s, const Point3&, const Point3&, const Point3&,
+                          const Point3& x) {
+    return from(filter::orient3d(s, x));
   }
 };
 
@@ -321,53 +332,87 @@ Maybe point_in_tetrahedron(const Vertex& x, const std::array<const Vertex*, 4>& 
   return in;
 }
 
+/// A positively oriented tetrahedron t set up for tests against many triangles: the planes of
+/// its faces are computed once (filter::plane), and side(i, x), the sign of barycentric<P>(t, i,
+/// x), costs a dot product where the filter decides.
+template <class P>
+class TetrahedronTriangles {
+ public:
+  explicit TetrahedronTriangles(const std::array<const Vertex*, 4>& t)
+      : t_{*t[0], *t[1], *t[2], *t[3]} {
+    for (int i = 0; i < 4; ++i) planes_[i] = filter::plane(at(i, 0), at(i, 1), at(i, 2));
+  }
+
+  SignSet side(int i, const Point3& x) const {
+    return P::orient3d(planes_[i], at(i, 0), at(i, 1), at(i, 2), x);
+  }
+
+  /// The tetrahedron against triangle f.
+  Maybe triangle(const std::array<const Vertex*, 3>& f) const {
+    std::array<int, 3> shared{-1, -1, -1};  // for each triangle vertex, its index in t or -1
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 4; ++i)
+        if (f[j]->id == t_[i].id) shared[j] = i;
+    if (shared[0] >= 0 && shared[1] >= 0 && shared[2] >= 0) return Maybe::no();  // a face of t
+
+    // Separation by one face plane; the same signs tell whether a triangle vertex is inside.
+    // Signs are computed on demand: a separating face usually shows after one or two of them.
+    // The face opposite vertex 3 goes first (the advancing front passes its base face there).
+    std::array<std::array<SignSet, 4>, 3> bary{};
+    std::array<std::array<bool, 4>, 3> known{};
+    auto sign = [&](int j, int i) -> SignSet {
+      if (!known[j][i]) {
+        known[j][i] = true;
+        bary[j][i] = shared[j] >= 0 ? SignSet::of(shared[j] == i ? Sign::Positive : Sign::Zero)
+                                    : side(i, f[j]->p);
+      }
+      return bary[j][i];
+    };
+    for (int i : {3, 0, 1, 2}) {
+      Maybe outside = Maybe::yes();
+      for (int j = 0; j < 3 && outside.certain(); ++j)
+        outside = outside && (shared[j] >= 0 ? Maybe::of(shared[j] != i) : neg(sign(j, i)));
+      if (outside.certain()) return Maybe::no();
+    }
+    Maybe r = Maybe::no();
+    for (int j = 0; j < 3; ++j) {
+      if (shared[j] >= 0) continue;
+      r = r || (ge0(sign(j, 0)) && ge0(sign(j, 1)) && ge0(sign(j, 2)) && ge0(sign(j, 3)));
+      if (r.certain()) return r;
+    }
+    // Triangle edges against the faces of t (face i is opposite vertex i; an edge with both
+    // ends strictly on one side of its plane misses it), then edges of t against the triangle.
+    static constexpr int kFaces[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 4; ++i) {
+        const SignSet s0 = sign(j, i), s1 = sign((j + 1) % 3, i);
+        if ((pos(s0) && pos(s1)).certain() || (neg(s0) && neg(s1)).certain()) continue;
+        const auto& face = kFaces[i];
+        r = r || segment_triangle<P>(*f[j], *f[(j + 1) % 3], t_[face[0]], t_[face[1]],
+                                     t_[face[2]]);
+        if (r.certain()) return r;
+      }
+    static constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+    for (const auto& e : kEdges) {
+      r = r || segment_triangle<P>(t_[e[0]], t_[e[1]], *f[0], *f[1], *f[2]);
+      if (r.certain()) return r;
+    }
+    return r;
+  }
+
+ private:
+  // Face i's vertices (those other than vertex i), ordered so that orient3d(face, x) is the
+  // orientation of t with vertex i replaced by x.
+  static constexpr int kIn[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
+  const Point3& at(int i, int k) const { return t_[kIn[i][k]].p; }
+  std::array<Vertex, 4> t_;
+  std::array<filter::Plane, 4> planes_;
+};
+
 template <class P>
 Maybe tetrahedron_triangle(const std::array<const Vertex*, 4>& t,
                            const std::array<const Vertex*, 3>& f) {
-  std::array<int, 3> shared{-1, -1, -1};  // for each triangle vertex, its index in t or -1
-  for (int j = 0; j < 3; ++j)
-    for (int i = 0; i < 4; ++i)
-      if (f[j]->id == t[i]->id) shared[j] = i;
-  if (shared[0] >= 0 && shared[1] >= 0 && shared[2] >= 0) return Maybe::no();  // a face of t
-
-  // Separation by one face plane; the same signs tell whether a triangle vertex is inside.
-  // Signs are computed on demand: a separating face usually shows after one or two of them.
-  // The face opposite vertex 3 goes first (the advancing front passes its base face there).
-  std::array<std::array<SignSet, 4>, 3> bary{};
-  std::array<std::array<bool, 4>, 3> known{};
-  auto sign = [&](int j, int i) -> SignSet {
-    if (!known[j][i]) {
-      known[j][i] = true;
-      bary[j][i] = shared[j] >= 0 ? SignSet::of(shared[j] == i ? Sign::Positive : Sign::Zero)
-                                  : barycentric<P>(t, i, f[j]->p);
-    }
-    return bary[j][i];
-  };
-  for (int i : {3, 0, 1, 2}) {
-    Maybe outside = Maybe::yes();
-    for (int j = 0; j < 3 && outside.certain(); ++j)
-      outside = outside && (shared[j] >= 0 ? Maybe::of(shared[j] != i) : neg(sign(j, i)));
-    if (outside.certain()) return Maybe::no();
-  }
-  Maybe r = Maybe::no();
-  for (int j = 0; j < 3; ++j) {
-    if (shared[j] >= 0) continue;
-    r = r || (ge0(sign(j, 0)) && ge0(sign(j, 1)) && ge0(sign(j, 2)) && ge0(sign(j, 3)));
-    if (r.certain()) return r;
-  }
-  // Triangle edges against the faces of t, then edges of t against the triangle.
-  static constexpr int kFaces[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-  for (int j = 0; j < 3; ++j)
-    for (const auto& face : kFaces) {
-      r = r || segment_triangle<P>(*f[j], *f[(j + 1) % 3], *t[face[0]], *t[face[1]], *t[face[2]]);
-      if (r.certain()) return r;
-    }
-  static constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
-  for (const auto& e : kEdges) {
-    r = r || segment_triangle<P>(*t[e[0]], *t[e[1]], *f[0], *f[1], *f[2]);
-    if (r.certain()) return r;
-  }
-  return r;
+  return TetrahedronTriangles<P>(t).triangle(f);
 }
 
 }  // namespace intersect_detail
@@ -394,6 +439,22 @@ bool tetrahedron_triangle_conflict(const Vertex& a, const Vertex& b, const Verte
                                    const Vertex& g) {
   return intersect_detail::tetrahedron_triangle<P>({&a, &b, &c, &d}, {&e, &f, &g}).possible();
 }
+
+/// The positively oriented tetrahedron abcd against many triangles: tetrahedron_triangle_conflict
+/// with the planes of the tetrahedron's faces set up once.
+template <class P>
+class TetrahedronConflicts {
+ public:
+  TetrahedronConflicts(const Vertex& a, const Vertex& b, const Vertex& c, const Vertex& d)
+      : t_({&a, &b, &c, &d}) {}
+  /// Triangle efg conflicts with the tetrahedron.
+  bool operator()(const Vertex& e, const Vertex& f, const Vertex& g) const {
+    return t_.triangle({&e, &f, &g}).possible();
+  }
+
+ private:
+  intersect_detail::TetrahedronTriangles<P> t_;
+};
 
 /// x lies in the closed, positively oriented tetrahedron abcd and is not one of its vertices.
 template <class P>

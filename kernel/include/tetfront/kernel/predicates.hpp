@@ -116,6 +116,50 @@ inline Filtered orient3d(const Point3& a, const Point3& b, const Point3& c, cons
   return classify(det, orient3d_c * mx * my * mz);
 }
 
+/// orient3d(p, q, r, .) with the part that does not depend on the fourth point computed once:
+/// the differences u = q - p, v = r - p, the minors of u and v, and their per-axis maxima.
+/// orient3d(plane, x) is then det(u, v, x - p) = (x - p) . (u x v), the same monomials as above,
+/// each through the same 8 roundings (3 differences, a product, the minor, the product with
+/// the difference of x, the sum of three), and with the same per-axis maxima: the bound
+/// orient3d_c * mx * my * mz and the guards hold as they are. (The value may differ from
+/// orient3d(p, q, r, x)'s in the last bits, so an uncertain answer of one may be certain in the
+/// other; a certain answer of either is the true sign.)
+struct Plane {
+  Point3 p;
+  double nx, ny, nz;  ///< the minors: u x v as computed
+  double mx, my, mz;  ///< max(|u_axis|, |v_axis|)
+};
+
+inline Plane plane(const Point3& p, const Point3& q, const Point3& r) {
+  const double ux = q.x - p.x, uy = q.y - p.y, uz = q.z - p.z;
+  const double vx = r.x - p.x, vy = r.y - p.y, vz = r.z - p.z;
+  return {p,
+          uy * vz - uz * vy,
+          uz * vx - ux * vz,
+          ux * vy - uy * vx,
+          max2(std::fabs(ux), std::fabs(vx)),
+          max2(std::fabs(uy), std::fabs(vy)),
+          max2(std::fabs(uz), std::fabs(vz))};
+}
+
+inline Filtered orient3d(const Plane& s, const Point3& x) {
+  const double wx = x.x - s.p.x, wy = x.y - s.p.y, wz = x.z - s.p.z;
+  const double det = wx * s.nx + wy * s.ny + wz * s.nz;
+  const double mx = max2(s.mx, std::fabs(wx));
+  const double my = max2(s.my, std::fabs(wy));
+  const double mz = max2(s.mz, std::fabs(wz));
+  double lo = mx, hi = mx;
+  if (my < lo) lo = my;
+  if (mz < lo) lo = mz;
+  if (my > hi) hi = my;
+  if (mz > hi) hi = mz;
+  if (!(lo >= orient3d_lo && hi <= orient3d_hi)) {
+    if (lo == 0) return Filtered::Zero;
+    return Filtered::Uncertain;
+  }
+  return classify(det, orient3d_c * mx * my * mz);
+}
+
 inline Filtered incircle(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
   const double adx = a.x - d.x, ady = a.y - d.y;
   const double bdx = b.x - d.x, bdy = b.y - d.y;
