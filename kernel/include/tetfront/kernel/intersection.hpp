@@ -392,8 +392,18 @@ class TetrahedronTriangles {
                                      t_[face[2]]);
         if (r.certain()) return r;
       }
+    // The tet's vertices against the triangle's plane (a vertex of both is on it): an edge with
+    // both ends strictly on one side misses the triangle.
+    const filter::Plane fp = filter::plane(f[0]->p, f[1]->p, f[2]->p);
+    std::array<SignSet, 4> above;
+    for (int i = 0; i < 4; ++i)
+      above[i] = shared[0] == i || shared[1] == i || shared[2] == i
+                     ? SignSet::of(Sign::Zero)
+                     : P::orient3d(fp, f[0]->p, f[1]->p, f[2]->p, t_[i].p);
     static constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
     for (const auto& e : kEdges) {
+      const SignSet s0 = above[e[0]], s1 = above[e[1]];
+      if ((pos(s0) && pos(s1)).certain() || (neg(s0) && neg(s1)).certain()) continue;
       r = r || segment_triangle<P>(t_[e[0]], t_[e[1]], *f[0], *f[1], *f[2]);
       if (r.certain()) return r;
     }
