@@ -48,6 +48,24 @@ Ball ball(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
 using aft::Stats;
 using aft::Timer;
 
+/// std::stable_sort's order without its temporary buffer: insertion sort up to 48 elements
+/// (the candidates of a step, usually some dozens; the buffer was a malloc and free per step,
+/// and the frees fed malloc_consolidate's scattered walks on large fronts).
+template <class It, class Less>
+void stable_sort_small(It first, It last, Less less) {
+  if (last - first > 48) {
+    std::stable_sort(first, last, less);
+    return;
+  }
+  for (It i = first; i != last; ++i) {
+    if (i == first) continue;
+    auto x = std::move(*i);
+    It j = i;
+    for (; j != first && less(x, *(j - 1)); --j) *j = std::move(*(j - 1));
+    *j = std::move(x);
+  }
+}
+
 template <class Policy>
 class Aft {
  public:
@@ -498,11 +516,11 @@ class Aft {
       for (Candidate& k : candidates_)
         k.q = k.v == new_id ? o_.new_point_weight * quality(pa, pc, pb, k.p)
                             : quality(pa, pc, pb, points_[k.v]);
-      std::stable_sort(candidates_.begin(), candidates_.end(),
-                       [](const Candidate& x, const Candidate& y) { return x.q > y.q; });
+      stable_sort_small(candidates_.begin(), candidates_.end(),
+                        [](const Candidate& x, const Candidate& y) { return x.q > y.q; });
     } else {
       // The ideal point first (the paper's tentative tet), then by distance to it.
-      std::stable_sort(candidates_.begin(), candidates_.end(), [&](const Candidate& x, const Candidate& y) {
+      stable_sort_small(candidates_.begin(), candidates_.end(), [&](const Candidate& x, const Candidate& y) {
         if ((x.v == new_id) != (y.v == new_id)) return x.v == new_id;
         return x.d2 < y.d2;
       });
@@ -515,8 +533,8 @@ class Aft {
     for (double t : {1.0, 0.7, 0.45}) propose(on_normal(t * h), std::max(rho_, o_.fallback_keep * h));
     for (std::size_t i = first; i < candidates_.size(); ++i)
       candidates_[i].q = quality(pa, pc, pb, candidates_[i].p);
-    std::stable_sort(candidates_.begin() + first, candidates_.end(),
-                     [](const Candidate& x, const Candidate& y) { return x.q > y.q; });
+    stable_sort_small(candidates_.begin() + first, candidates_.end(),
+                      [](const Candidate& x, const Candidate& y) { return x.q > y.q; });
     return try_candidates(fid, a, b, c, first);
   }
 
