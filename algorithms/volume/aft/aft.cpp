@@ -408,7 +408,7 @@ class Aft {
       if (l2[i] < l2[shortest]) shortest = i;
     }
     if (!(sum > 0)) return 1;
-    const double q_tri = 4 * std::sqrt(3.0) * f.area / sum;
+    const double q_tri = 4 * std::sqrt(3.0) * aft::face_geometry(points_, f.v).area / sum;
     const double s = o_.shape_scale * q_tri / AftOptions::kShapeReference;
     if (!(s < 1)) return 1;
     if (!f.original && !is_input_edge(f.v[shortest], f.v[(shortest + 1) % 3])) return 1;
@@ -419,8 +419,9 @@ class Aft {
     const SizeField& s = o_.size;
     switch (s.kind) {
       case SizeField::Kind::Constant: return s.h0;
-      case SizeField::Kind::Graded: return s.h0 + s.gradient * std::sqrt(dist2(f.centre, s.centre));
-      case SizeField::Kind::Background: return s.background->at(f.centre);
+      case SizeField::Kind::Graded:
+        return s.h0 + s.gradient * std::sqrt(dist2(aft::face_centre(points_, f.v), s.centre));
+      case SizeField::Kind::Background: return s.background->at(aft::face_centre(points_, f.v));
       case SizeField::Kind::Coarsening: break;
     }
     const Point3 &a = points_[f.v[0]], &b = points_[f.v[1]], &c = points_[f.v[2]];
@@ -435,6 +436,7 @@ class Aft {
     const aft::FaceRec f = front_.face(fid);
     const std::uint32_t a = f.v[0], b = f.v[1], c = f.v[2];
     const Point3 pa = points_[a], pb = points_[b], pc = points_[c];
+    const Point3 centre = aft::face_centre(points_, f.v);
     const V3 n = cross(sub(pb, pa), sub(pc, pa));
     const double nn = std::sqrt(dot(n, n));
     if (!(nn > 0)) return false;
@@ -451,10 +453,10 @@ class Aft {
     }
     // The ideal point, on the inward normal (the front's normals point out of what is left);
     // on_normal(s): the point at height s on it, for the other new-point candidates.
-    const Point3 P{f.centre.x - h * n.x / nn, f.centre.y - h * n.y / nn, f.centre.z - h * n.z / nn};
+    const Point3 P{centre.x - h * n.x / nn, centre.y - h * n.y / nn, centre.z - h * n.z / nn};
     const V3 inward{-n.x / nn, -n.y / nn, -n.z / nn};
     auto on_normal = [&](double s) {
-      return Point3{f.centre.x + s * inward.x, f.centre.y + s * inward.y, f.centre.z + s * inward.z};
+      return Point3{centre.x + s * inward.x, centre.y + s * inward.y, centre.z + s * inward.z};
     };
     const Ball tet = ball(pa, pb, pc, P);
     const Point3& C = tet.c;

@@ -15,9 +15,16 @@
 
 namespace tetfront::aft {
 
-struct alignas(16) FaceRec {
-  // What the look-ups of the faces around a vertex read (v, h, and the heap's alive, visited and
-  // generation) comes first, within 40 bytes of 80: mostly one cache line per face.
+/// The mean of a face's vertices.
+inline Point3 face_centre(const std::vector<Point3>& points, const std::array<std::uint32_t, 3>& v) {
+  const Point3 &a = points[v[0]], &b = points[v[1]], &c = points[v[2]];
+  return {(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3, (a.z + b.z + c.z) / 3};
+}
+
+struct FaceRec {
+  // 40 bytes: what the scans of the faces around a vertex and the heap read. The face's area,
+  // centre and radius are computed from its vertices where needed (face_geometry), not kept:
+  // 40 bytes instead of 80 (on cube_u_m107, whose front starts at 132,060 faces, 5 MB less).
   std::array<std::uint32_t, 3> v;
   int label;
   double h = 0;  ///< the size field at the face (set by the method)
@@ -28,10 +35,30 @@ struct alignas(16) FaceRec {
   bool original = false;  ///< an input face: when it leaves the front it is mesh boundary
   bool visited = false;
   std::uint32_t generation = 0;  ///< bumped when the slot is reused (stale heap entries)
+};
+
+/// A face's area, centre (the vertices' mean) and radius (the largest distance from it to a
+/// vertex), always by the same arithmetic, so the same bits wherever they are computed.
+struct FaceGeometry {
   double area = 0;
   Point3 centre{};
   double radius = 0;
 };
+inline FaceGeometry face_geometry(const std::vector<Point3>& points,
+                                  const std::array<std::uint32_t, 3>& v) {
+  FaceGeometry g;
+  const Point3 &a = points[v[0]], &b = points[v[1]], &c = points[v[2]];
+  const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
+  const double wx = c.x - a.x, wy = c.y - a.y, wz = c.z - a.z;
+  const double nx = uy * wz - uz * wy, ny = uz * wx - ux * wz, nz = ux * wy - uy * wx;
+  g.area = 0.5 * std::sqrt(nx * nx + ny * ny + nz * nz);
+  g.centre = face_centre(points, v);
+  for (const Point3* p : {&a, &b, &c}) {
+    const double dx = p->x - g.centre.x, dy = p->y - g.centre.y, dz = p->z - g.centre.z;
+    g.radius = std::max(g.radius, std::sqrt(dx * dx + dy * dy + dz * dz));
+  }
+  return g;
+}
 
 /// (a, b, c) is a cyclic rotation of f, i.e. the same oriented face.
 inline bool same_orientation(const std::array<std::uint32_t, 3>& f, std::uint32_t a,
@@ -65,16 +92,7 @@ class FrontState {
     f.v = v;
     f.label = label;
     f.original = original;
-    const Point3 &a = points_[v[0]], &b = points_[v[1]], &c = points_[v[2]];
-    const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
-    const double wx = c.x - a.x, wy = c.y - a.y, wz = c.z - a.z;
-    const double nx = uy * wz - uz * wy, ny = uz * wx - ux * wz, nz = ux * wy - uy * wx;
-    f.area = 0.5 * std::sqrt(nx * nx + ny * ny + nz * nz);
-    f.centre = {(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3, (a.z + b.z + c.z) / 3};
-    for (const Point3* p : {&a, &b, &c}) {
-      const double dx = p->x - f.centre.x, dy = p->y - f.centre.y, dz = p->z - f.centre.z;
-      f.radius = std::max(f.radius, std::sqrt(dx * dx + dy * dy + dz * dz));
-    }
+    const FaceGeometry geo = face_geometry(points_, v);
     // Dead slots are reused (most recently freed first), so the records of the live front stay
     // few and near each other in memory.
     if (!free_.empty()) {
@@ -88,11 +106,11 @@ class FrontState {
       live_.push_back(1);
     }
     by_vertices_.set(face_key(v), id);
-    octree_.insert(id, f.centre, f.radius, v);
+    octree_.insert(id, geo.centre, geo.radius, v);
     for (std::uint32_t x : v) {
       vertex_faces_.push(x, id);
     }
-    heap_.push({key(f), id, f.generation});
+    heap_.push({key(geo), id, f.generation});
     max_alive_ = std::max(max_alive_, ++alive_);
     return id;
   }
@@ -128,7 +146,7 @@ class FrontState {
     heap_.clear();
     for_each_live([&](std::uint32_t id) {
       faces_[id].visited = false;
-      heap_.push({key(faces_[id]), id, faces_[id].generation});
+      heap_.push({key(face_geometry(points_, faces_[id].v)), id, faces_[id].generation});
     });
   }
 
@@ -152,7 +170,7 @@ class FrontState {
   /// area_class and, within a class, along a Morton curve of the centres. Nearly the paper's
   /// smallest-first order, but consecutive steps stay near each other: on large fronts the
   /// octree's memory is then mostly in cache (query time halved on cube_u_m107).
-  double key(const FaceRec& f) const {
+  double key(const FaceGeometry& f) const {
     if (!(area_class_ > 1)) return f.area;
     const double c = std::floor(std::log(f.area) / std::log(area_class_));
     const double u[3] = {(f.centre.x - lo_.x) / H_, (f.centre.y - lo_.y) / H_, (f.centre.z - lo_.z) / H_};
