@@ -360,7 +360,7 @@ class TetrahedronTriangles {
     // The face opposite vertex 3 goes first (the advancing front passes its base face there).
     std::array<std::array<SignSet, 4>, 3> bary{};
     std::array<std::array<bool, 4>, 3> known{};
-    auto sign = [&](int j, int i) -> SignSet {
+    auto sign = [&](int j, int i) __attribute__((always_inline)) -> SignSet {
       if (!known[j][i]) {
         known[j][i] = true;
         bary[j][i] = shared[j] >= 0 ? SignSet::of(shared[j] == i ? Sign::Positive : Sign::Zero)
