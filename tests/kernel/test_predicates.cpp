@@ -65,6 +65,13 @@ void report_layers(PredicateKind k) {
   std::cout << "\n";
 }
 
+/// A coordinate of random sign and mantissa at one of a dozen exponents from -1060 to 700.
+template <class Rng>
+double mixed_magnitude(Rng& rng) {
+  static constexpr int kE[] = {-1060, -700, -500, -300, -150, -30, 0, 30, 150, 300, 500, 700};
+  return std::ldexp(uniform(rng, -1, 1), kE[uniform_int(rng, 0, 11)]);
+}
+
 constexpr std::size_t kRandomCases = 1'000'000;
 constexpr std::size_t kDegenerateCases = 250'000;
 
@@ -222,10 +229,7 @@ TEST(Predicates, PlaneFilterIsSound) {
   for (int i = 0; i < 256; ++i)
     for (int j = 0; j < 256; ++j) one(b3, c3, d3, {ulps(m.x, i - 128), ulps(m.y, j - 128), m.z});
   for (int i = 0; i < 20000; ++i) {
-    auto mag = [&] {
-      static constexpr int kE[] = {-1060, -700, -500, -300, -150, -30, 0, 30, 150, 300, 500, 700};
-      return std::ldexp(uniform(rng, -1, 1), kE[uniform_int(rng, 0, 11)]);
-    };
+    auto mag = [&] { return mixed_magnitude(rng); };
     Point3 p[4];
     for (auto& x : p) x = {mag(), mag(), mag()};
     if (i % 3 == 0)
@@ -263,10 +267,7 @@ TEST(Predicates, MixedMagnitudesAndAxisDegeneracies) {
   auto rng = seeded_rng(9);
   std::size_t mismatches = 0;
   for (int i = 0; i < 20000; ++i) {
-    auto mag = [&] {
-      static constexpr int kE[] = {-1060, -700, -500, -300, -150, -30, 0, 30, 150, 300, 500, 700};
-      return std::ldexp(uniform(rng, -1, 1), kE[uniform_int(rng, 0, 11)]);
-    };
+    auto mag = [&] { return mixed_magnitude(rng); };
     Point3 p[5];
     for (auto& x : p) x = {mag(), mag(), mag()};
     if (i % 3 == 0)

@@ -95,15 +95,8 @@ inline Filtered orient2d(const Point2& a, const Point2& b, const Point2& c) {
   return classify(det, orient2d_c * mx * my);
 }
 
-inline Filtered orient3d(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
-  const double bax = b.x - a.x, bay = b.y - a.y, baz = b.z - a.z;
-  const double cax = c.x - a.x, cay = c.y - a.y, caz = c.z - a.z;
-  const double dax = d.x - a.x, day = d.y - a.y, daz = d.z - a.z;
-  const double det = bax * (cay * daz - caz * day) + cax * (day * baz - daz * bay) +
-                     dax * (bay * caz - baz * cay);
-  const double mx = max3(std::fabs(bax), std::fabs(cax), std::fabs(dax));
-  const double my = max3(std::fabs(bay), std::fabs(cay), std::fabs(day));
-  const double mz = max3(std::fabs(baz), std::fabs(caz), std::fabs(daz));
+/// orient3d's guards and bound, given det and the per-axis maxima of the differences.
+inline Filtered classify_orient3d(double det, double mx, double my, double mz) {
   double lo = mx, hi = mx;
   if (my < lo) lo = my;
   if (mz < lo) lo = mz;
@@ -114,6 +107,18 @@ inline Filtered orient3d(const Point3& a, const Point3& b, const Point3& c, cons
     return Filtered::Uncertain;
   }
   return classify(det, orient3d_c * mx * my * mz);
+}
+
+inline Filtered orient3d(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
+  const double bax = b.x - a.x, bay = b.y - a.y, baz = b.z - a.z;
+  const double cax = c.x - a.x, cay = c.y - a.y, caz = c.z - a.z;
+  const double dax = d.x - a.x, day = d.y - a.y, daz = d.z - a.z;
+  const double det = bax * (cay * daz - caz * day) + cax * (day * baz - daz * bay) +
+                     dax * (bay * caz - baz * cay);
+  const double mx = max3(std::fabs(bax), std::fabs(cax), std::fabs(dax));
+  const double my = max3(std::fabs(bay), std::fabs(cay), std::fabs(day));
+  const double mz = max3(std::fabs(baz), std::fabs(caz), std::fabs(daz));
+  return classify_orient3d(det, mx, my, mz);
 }
 
 /// orient3d(p, q, r, .) with the part that does not depend on the fourth point computed once:
@@ -148,16 +153,7 @@ inline Filtered orient3d(const Plane& s, const Point3& x) {
   const double mx = max2(s.mx, std::fabs(wx));
   const double my = max2(s.my, std::fabs(wy));
   const double mz = max2(s.mz, std::fabs(wz));
-  double lo = mx, hi = mx;
-  if (my < lo) lo = my;
-  if (mz < lo) lo = mz;
-  if (my > hi) hi = my;
-  if (mz > hi) hi = mz;
-  if (!(lo >= orient3d_lo && hi <= orient3d_hi)) {
-    if (lo == 0) return Filtered::Zero;
-    return Filtered::Uncertain;
-  }
-  return classify(det, orient3d_c * mx * my * mz);
+  return classify_orient3d(det, mx, my, mz);
 }
 
 inline Filtered incircle(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
