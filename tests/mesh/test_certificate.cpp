@@ -51,6 +51,22 @@ TEST(Certificate, RejectsAMissingTet) {
   EXPECT_GT(c.volume_error, 1e-3);
 }
 
+// A surface that shares nothing with the mesh: every boundary face of the tets is extra and
+// every surface triangle missing. The faces then outnumber the certificate's estimate of them
+// ((4 N_T + N_S) / 2), so its face table grows while it counts: no face may be lost or doubled.
+TEST(Certificate, CountsEveryFaceOfAnUnrelatedSurface) {
+  for (int n : {1, 2, 4}) {
+    const TetMesh m = test::kuhn_cube(n);
+    TriangleSoup far = make_box(n);
+    for (Point3& p : far.points) p.x += 10;
+    const Certificate c = certify(m, far);
+    EXPECT_FALSE(c.valid);
+    EXPECT_EQ(c.extra_boundary, far.triangles.size()) << n;
+    EXPECT_EQ(c.missing_boundary, far.triangles.size()) << n;
+    EXPECT_EQ(c.unmatched_vertices, far.points.size()) << n;
+  }
+}
+
 TEST(Certificate, RejectsAMovedBoundaryVertex) {
   TetMesh m = test::kuhn_cube(2);
   // Vertex (0, 0.5, 0.5) lies on the face x = 0; move it by one ulp along x: still a valid

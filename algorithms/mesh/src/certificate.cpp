@@ -18,6 +18,64 @@ namespace {
 constexpr std::size_t kMaxProblemsPerKind = 10;
 constexpr double kVolumeTolerance = 1e-12;
 
+/// Records by face, in one flat array (open addressing, linear probing, at most 80% full): a
+/// look-up is one cache miss, where std::unordered_map had a bucket and a node, and no node is
+/// allocated per face (on cube_u_m53 the map's look-ups and frees were 41% of `tetfront mesh`'s
+/// L2 misses in callgrind's cache model).
+template <class V>
+class FlatFaceMap {
+ public:
+  explicit FlatFaceMap(std::size_t expected) {
+    std::size_t capacity = 16;
+    while (capacity * 4 < expected * 5) capacity *= 2;
+    slots_.resize(capacity);
+  }
+  /// The record of k, value-initialised when new.
+  V& operator[](const FaceKey& k) {
+    if ((size_ + 1) * 5 > slots_.size() * 4) grow();
+    for (std::size_t i = home(k);; i = (i + 1) & mask()) {
+      Slot& s = slots_[i];
+      if (s.key.v[0] == kEmpty) {
+        s.key = k;
+        ++size_;
+        return s.value;
+      }
+      if (s.key == k) return s.value;
+    }
+  }
+  const V* find(const FaceKey& k) const {
+    for (std::size_t i = home(k);; i = (i + 1) & mask()) {
+      const Slot& s = slots_[i];
+      if (s.key.v[0] == kEmpty) return nullptr;
+      if (s.key == k) return &s.value;
+    }
+  }
+  /// visit(key, record) for every face, in slot order.
+  template <class Visit>
+  void for_each(Visit&& visit) const {
+    for (const Slot& s : slots_)
+      if (s.key.v[0] != kEmpty) visit(s.key, s.value);
+  }
+
+ private:
+  static constexpr std::uint32_t kEmpty = 0xffffffffu;  // no vertex id is that large
+  struct Slot {
+    FaceKey key{{kEmpty, kEmpty, kEmpty}};
+    V value{};
+  };
+  std::size_t mask() const { return slots_.size() - 1; }
+  std::size_t home(const FaceKey& k) const { return FaceKeyHash{}(k) & mask(); }
+  void grow() {
+    std::vector<Slot> old(slots_.size() * 2);
+    old.swap(slots_);
+    size_ = 0;
+    for (const Slot& s : old)
+      if (s.key.v[0] != kEmpty) (*this)[s.key] = s.value;
+  }
+  std::vector<Slot> slots_;
+  std::size_t size_ = 0;
+};
+
 /// Neumaier's compensated sum.
 struct Sum {
   double s = 0, c = 0;
@@ -185,10 +243,10 @@ Certificate certify_partial(const TetMesh& m, const Front& front, const Triangle
   // Faces: each key collects the orientations of the tets on it.
   struct FaceUse {
     int tets = 0, tet_orientation = 0, chain = 0, surface = 0, surface_label = 0;
-    std::size_t first_tet = 0;
+    std::uint32_t first_tet = 0;
   };
-  std::unordered_map<FaceKey, FaceUse, FaceKeyHash> faces;
-  faces.reserve(2 * m.tets.size() + surface.triangles.size());
+  // A face is on two tets or on one tet and the surface or front: (4 N_T + N_S + N_F) / 2 faces.
+  FlatFaceMap<FaceUse> faces(2 * m.tets.size() + (front.triangles.size() + surface.triangles.size()) / 2 + 1);
   for (std::size_t t = 0; t < m.tets.size(); ++t)
     for (int i = 0; i < 4; ++i) {
       const auto f = m.face({TetId(t), i});
@@ -203,7 +261,7 @@ Certificate certify_partial(const TetMesh& m, const Front& front, const Triangle
         ++c.overshared_faces;
         report("overshared", "a face of tet " + std::to_string(t) + " belongs to three tets");
       }
-      if (u.tets == 0) u.first_tet = t;
+      if (u.tets == 0) u.first_tet = static_cast<std::uint32_t>(t);
       ++u.tets;
       u.tet_orientation += o;
       u.chain += o;
@@ -228,8 +286,8 @@ Certificate certify_partial(const TetMesh& m, const Front& front, const Triangle
     u.surface += o;
     u.surface_label = t.label;
   }
-  for (const auto& [k, u] : faces) {
-    if (u.chain == u.surface) continue;
+  faces.for_each([&](const FaceKey& k, const FaceUse& u) {
+    if (u.chain == u.surface) return;
     std::ostringstream where;
     where << "face (" << k.v[0] << " " << k.v[1] << " " << k.v[2] << ")";
     if (u.surface != 0 && u.chain == 0) {
@@ -240,7 +298,7 @@ Certificate certify_partial(const TetMesh& m, const Front& front, const Triangle
       report("extra", where.str() + (u.surface != 0 ? " covers a surface triangle inside out"
                                                     : " is a boundary face that is not in the surface"));
     }
-  }
+  });
   if (!front.triangles.empty()) {
     c.open_front_edges = open_edges(front_faces);
     if (c.open_front_edges)
@@ -251,16 +309,16 @@ Certificate certify_partial(const TetMesh& m, const Front& front, const Triangle
   for (std::size_t i = 0; i < m.boundary.size(); ++i) {
     const auto& f = m.boundary[i].v;
     int o;
-    const auto it = faces.find(face_key({f[0].value, f[1].value, f[2].value}, o));
-    if (it == faces.end() || it->second.tets != 1 || it->second.tet_orientation != o) {
+    const FaceUse* u = faces.find(face_key({f[0].value, f[1].value, f[2].value}, o));
+    if (u == nullptr || u->tets != 1 || u->tet_orientation != o) {
       ++c.label_mismatches;
       report("listed", "listed boundary triangle " + std::to_string(i) +
                            " is not an outward boundary face of the tets");
-    } else if (it->second.surface != 0 && it->second.surface_label != m.boundary[i].label) {
+    } else if (u->surface != 0 && u->surface_label != m.boundary[i].label) {
       ++c.label_mismatches;
       report("label", "boundary triangle " + std::to_string(i) + " has label " +
                           std::to_string(m.boundary[i].label) + ", the surface says " +
-                          std::to_string(it->second.surface_label));
+                          std::to_string(u->surface_label));
     }
   }
 
