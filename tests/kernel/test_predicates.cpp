@@ -197,8 +197,6 @@ TEST(Predicates, InsphereNearDegenerate) {
   EXPECT_GT(predicate_stats().at(PredicateKind::Insphere, Layer::Gmp), 0u);
 }
 
-// Shewchuk's classic stress: a grid of points one ulp apart near a line or a plane through
-// distant points, where the plain double determinant gets most signs wrong.
 // filter::orient3d(filter::plane(p, q, r), x): the plane set up once, tested against many
 // points. Wherever it is certain it must be the oracle's sign, on random points, points within
 // ulps of the plane, and mixed magnitudes; on random points it decides as often as the direct
@@ -242,6 +240,8 @@ TEST(Predicates, PlaneFilterIsSound) {
   EXPECT_GT(cases - certain, 10000u) << "the near-degenerate cases should reach the uncertain band";
 }
 
+// Shewchuk's classic stress: a grid of points one ulp apart near a line or a plane through
+// distant points, where the plain double determinant gets most signs wrong.
 TEST(Predicates, UlpGridAroundLineAndPlane) {
   std::size_t cases = 0, mismatches = 0;
   const Point2 b2{12, 12}, c2{24, 24};

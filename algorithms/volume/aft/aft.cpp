@@ -57,8 +57,8 @@ void stable_sort_small(It first, It last, Less less) {
     std::stable_sort(first, last, less);
     return;
   }
-  for (It i = first; i != last; ++i) {
-    if (i == first) continue;
+  if (first == last) return;
+  for (It i = std::next(first); i != last; ++i) {
     auto x = std::move(*i);
     It j = i;
     for (; j != first && less(x, *(j - 1)); --j) *j = std::move(*(j - 1));
@@ -408,7 +408,7 @@ class Aft {
       if (l2[i] < l2[shortest]) shortest = i;
     }
     if (!(sum > 0)) return 1;
-    const double q_tri = 4 * std::sqrt(3.0) * aft::face_geometry(points_, f.v).area / sum;
+    const double q_tri = 4 * std::sqrt(3.0) * aft::face_area(points_, f.v) / sum;
     const double s = o_.shape_scale * q_tri / AftOptions::kShapeReference;
     if (!(s < 1)) return 1;
     if (!f.original && !is_input_edge(f.v[shortest], f.v[(shortest + 1) % 3])) return 1;

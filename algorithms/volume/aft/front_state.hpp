@@ -15,6 +15,15 @@
 
 namespace tetfront::aft {
 
+/// Half the length of the cross product of a face's edges.
+inline double face_area(const std::vector<Point3>& points, const std::array<std::uint32_t, 3>& v) {
+  const Point3 &a = points[v[0]], &b = points[v[1]], &c = points[v[2]];
+  const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
+  const double wx = c.x - a.x, wy = c.y - a.y, wz = c.z - a.z;
+  const double nx = uy * wz - uz * wy, ny = uz * wx - ux * wz, nz = ux * wy - uy * wx;
+  return 0.5 * std::sqrt(nx * nx + ny * ny + nz * nz);
+}
+
 /// The mean of a face's vertices.
 inline Point3 face_centre(const std::vector<Point3>& points, const std::array<std::uint32_t, 3>& v) {
   const Point3 &a = points[v[0]], &b = points[v[1]], &c = points[v[2]];
@@ -22,9 +31,9 @@ inline Point3 face_centre(const std::vector<Point3>& points, const std::array<st
 }
 
 struct FaceRec {
-  // 40 bytes: what the scans of the faces around a vertex and the heap read. The face's area,
+  // 40 bytes, what the scans of the faces around a vertex and the heap read. The face's area,
   // centre and radius are computed from its vertices where needed (face_geometry), not kept:
-  // 40 bytes instead of 80 (on cube_u_m107, whose front starts at 132,060 faces, 5 MB less).
+  // half of the 80 bytes they took (on cube_u_m107, whose front starts at 132,060 faces, 5 MB).
   std::array<std::uint32_t, 3> v;
   int label;
   double h = 0;  ///< the size field at the face (set by the method)
@@ -47,14 +56,11 @@ struct FaceGeometry {
 inline FaceGeometry face_geometry(const std::vector<Point3>& points,
                                   const std::array<std::uint32_t, 3>& v) {
   FaceGeometry g;
-  const Point3 &a = points[v[0]], &b = points[v[1]], &c = points[v[2]];
-  const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
-  const double wx = c.x - a.x, wy = c.y - a.y, wz = c.z - a.z;
-  const double nx = uy * wz - uz * wy, ny = uz * wx - ux * wz, nz = ux * wy - uy * wx;
-  g.area = 0.5 * std::sqrt(nx * nx + ny * ny + nz * nz);
+  g.area = face_area(points, v);
   g.centre = face_centre(points, v);
-  for (const Point3* p : {&a, &b, &c}) {
-    const double dx = p->x - g.centre.x, dy = p->y - g.centre.y, dz = p->z - g.centre.z;
+  for (std::uint32_t x : v) {
+    const Point3& p = points[x];
+    const double dx = p.x - g.centre.x, dy = p.y - g.centre.y, dz = p.z - g.centre.z;
     g.radius = std::max(g.radius, std::sqrt(dx * dx + dy * dy + dz * dz));
   }
   return g;
