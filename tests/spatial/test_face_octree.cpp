@@ -38,7 +38,8 @@ TEST_P(FaceOctreeQueries, MatchBruteForce) {
     bool alive;
   };
   std::vector<Face> faces;
-  std::size_t mismatches = 0, found = 0;
+  std::size_t mismatches = 0, collect_mismatches = 0, found = 0;
+  FaceOctree::Hits kept_hits;
   for (int step = 0; step < 20000; ++step) {
     const int op = step < 3000 ? 0 : static_cast<int>(u(rng) * 3);
     if (op == 0) {  // insert; radii over two orders of magnitude put faces on several levels
@@ -64,6 +65,23 @@ TEST_P(FaceOctreeQueries, MatchBruteForce) {
       }
       std::vector<std::uint32_t> got, want;
       t.query(x, q, [&](std::uint32_t f) { got.push_back(f); });
+      // collect(): the same faces in the same order, less the one excepted (found or not),
+      // appended to what the buffer held.
+      const std::uint32_t except = got.empty() || u(rng) < 0.3
+                                       ? static_cast<std::uint32_t>(u(rng) * double(faces.size()))
+                                       : got[static_cast<std::size_t>(u(rng) * double(got.size())) % got.size()];
+      FaceOctree::Hits hits;
+      if (step % 2 == 0) {  // reused, grown and cleared as the AFT does
+        hits = kept_hits;
+        hits.clear();
+      }
+      t.collect(x, q, except, hits);
+      std::vector<std::uint32_t> collected, expected;
+      for (const FaceOctree::Item& e : hits) collected.push_back(e.face);
+      for (std::uint32_t f : got)
+        if (f != except) expected.push_back(f);
+      collect_mismatches += collected != expected;
+      kept_hits = hits;
       for (std::size_t i = 0; i < faces.size(); ++i) {
         if (!faces[i].alive) continue;
         const double dx = faces[i].c.x - x.x, dy = faces[i].c.y - x.y, dz = faces[i].c.z - x.z;
@@ -79,6 +97,7 @@ TEST_P(FaceOctreeQueries, MatchBruteForce) {
   for (const Face& f : faces) alive += f.alive;
   EXPECT_EQ(t.size(), alive);
   EXPECT_EQ(mismatches, 0u);
+  EXPECT_EQ(collect_mismatches, 0u);
   EXPECT_GT(found, 1000u);
 }
 
@@ -108,7 +127,7 @@ TEST_P(FaceOctreeTouching, ExactContactIsKept) {
     radius.push_back(rad(rng) * scale / 16);
     t.insert(f, centre.back(), radius.back());
   }
-  std::size_t touching = 0, beyond = 0;
+  std::size_t touching = 0, collected = 0, beyond = 0;
   for (int k = 0; k < 2000; ++k) {
     const std::uint32_t f = static_cast<std::uint32_t>(k % centre.size());
     const double q = rad(rng) * scale / 16;
@@ -117,6 +136,9 @@ TEST_P(FaceOctreeTouching, ExactContactIsKept) {
     (axis == 0 ? x.x : axis == 1 ? x.y : x.z) += (k % 2 ? 1 : -1) * (q + radius[f]);
     bool found = false;
     t.query(x, q, [&](std::uint32_t g) { found = found || g == f; });
+    FaceOctree::Hits hits;
+    t.collect(x, q, f == 0 ? 1 : 0, hits);
+    collected += std::any_of(hits.begin(), hits.end(), [&](const FaceOctree::Item& e) { return e.face == f; });
     touching += found;
     // Just beyond contact: the query radius one part in 2^30 short.
     bool found_short = false;
@@ -124,6 +146,7 @@ TEST_P(FaceOctreeTouching, ExactContactIsKept) {
     beyond += found_short;
   }
   EXPECT_EQ(touching, 2000u);
+  EXPECT_EQ(collected, 2000u);
   EXPECT_EQ(beyond, 0u);
 }
 

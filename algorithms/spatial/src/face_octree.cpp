@@ -79,6 +79,75 @@ FaceOctree::Coarse FaceOctree::prefilter(const Point3& x, double r) const {
   return q;
 }
 
+void FaceOctree::collect_node(std::uint32_t n, const Point3& lo, double size, const Point3& x,
+                              double r, const Coarse& q, std::uint32_t except, Hits& out) const {
+  const Node& node = nodes_[n];
+  const std::size_t nf = node.faces.size();
+  if (nf != 0) {
+    if (out.items.size() < out.size + nf) out.items.resize(std::max(out.size + nf, 2 * out.items.size()));
+    Item* dst = out.items.data();
+    const Item* faces = node.faces.data();
+    std::size_t k = out.size;
+    auto keep = [&](std::size_t i) {
+      dst[k] = faces[i];
+      k += static_cast<std::size_t>(meets(faces[i], x, r) & (faces[i].face != except));
+    };
+    if (!q.on) {
+      for (std::size_t i = 0; i < nf; ++i) keep(i);
+    } else {
+      // The slots that pass the single-precision test, compacted a chunk of lanes at a time,
+      // then tested exactly in slot order. Empty lanes (past nf) have NaN centres and fail.
+      const F4 qx = F4{} + q.x, qy = F4{} + q.y, qz = F4{} + q.z, qr = F4{} + q.r;
+      constexpr std::size_t kChunk = 16;
+      std::uint32_t pass[4 * kChunk];
+      const std::size_t groups = node.lanes.size();
+      for (std::size_t b0 = 0; b0 < groups; b0 += kChunk) {
+        const std::size_t b1 = std::min(groups, b0 + kChunk);
+        std::size_t c = 0;
+        for (std::size_t b = b0; b < b1; ++b) {
+          const Lanes& l = node.lanes[b];
+          const F4 dx = l.x - qx, dy = l.y - qy, dz = l.z - qz, lim = qr + l.r;
+          const I4 in = dx * dx + dy * dy + dz * dz <= lim * lim;
+          const std::uint32_t base = static_cast<std::uint32_t>(4 * b);
+          for (int j = 0; j < 4; ++j) {
+            pass[c] = base + static_cast<std::uint32_t>(j);
+            c += static_cast<std::size_t>(in[j] & 1);
+          }
+        }
+        for (std::size_t t = 0; t < c; ++t) keep(pass[t]);
+      }
+    }
+    out.size = k;
+  }
+  // The children to visit, as a bit mask found without branches (see query_node: the same
+  // distances, summed in the same order), their memory prefetched before the first descent.
+  const double half = size / 2;
+  const double reach = r + half * radius_bound_;
+  const double rr = reach * reach;
+  auto gap2 = [&](double c, double v) {
+    const double g = std::max(std::max(c - v, v - (c + half)), 0.0);
+    return g * g;
+  };
+  const double sx[2] = {gap2(lo.x, x.x), gap2(lo.x + half, x.x)};
+  const double sy[2] = {gap2(lo.y, x.y), gap2(lo.y + half, x.y)};
+  const double sz[2] = {gap2(lo.z, x.z), gap2(lo.z + half, x.z)};
+  unsigned mask = 0;
+  for (int i = 0; i < 8; ++i) {
+    const bool in = (node.below[i] != 0) & (sx[i & 1] + sy[(i >> 1) & 1] + sz[i >> 2] <= rr);
+    mask |= static_cast<unsigned>(in) << i;
+  }
+  for (unsigned m = mask; m != 0; m &= m - 1) {
+    const Node& c = nodes_[node.child[__builtin_ctz(m)]];
+    __builtin_prefetch(&c);
+    if (!c.lanes.empty()) __builtin_prefetch(c.lanes.data());
+  }
+  for (unsigned m = mask; m != 0; m &= m - 1) {
+    const int i = __builtin_ctz(m);
+    const Point3 clo{lo.x + (i & 1 ? half : 0), lo.y + (i & 2 ? half : 0), lo.z + (i & 4 ? half : 0)};
+    collect_node(node.child[i], clo, half, x, r, q, except, out);
+  }
+}
+
 std::uint32_t FaceOctree::walk(const Point3& centre, int level, int delta, bool create) {
   std::uint32_t n = 0;
   Point3 lo = lo_;

@@ -58,6 +58,23 @@ class FaceOctree {
     query_node(0, lo_, H_, x, r, prefilter(x, r), visit);
   }
 
+  /// The faces a collect() found: items[0, size). The vector only grows, so that a query does
+  /// not first initialise the memory it then writes.
+  struct Hits {
+    std::vector<Item> items;
+    std::size_t size = 0;
+    const Item* begin() const { return items.data(); }
+    const Item* end() const { return items.data() + size; }
+    void clear() { size = 0; }
+  };
+  /// Appends to `out` every face other than `except` with |centre - x| <= r + radius, in the
+  /// order query_items visits them. The scans take no branch on a face's outcome: a face
+  /// found is written and the count advanced by the test's result (on cube_u_m26 the
+  /// per-face branches of query_items mispredicted some 150 times per tet).
+  void collect(const Point3& x, double r, std::uint32_t except, Hits& out) const {
+    collect_node(0, lo_, H_, x, r, prefilter(x, r), except, out);
+  }
+
   /// The level of a face of radius R (exposed for tests).
   int level_of(double radius) const;
 
@@ -166,6 +183,9 @@ class FaceOctree {
       query_node(node.child[i], clo, half, x, r, q, visit);
     }
   }
+
+  void collect_node(std::uint32_t n, const Point3& lo, double size, const Point3& x, double r,
+                    const Coarse& q, std::uint32_t except, Hits& out) const;
 
   /// Walks from the root to the cell of `centre` at `level`, adding delta to the face counts on
   /// the way and creating missing nodes when asked; returns that cell's node.
