@@ -470,22 +470,31 @@ class Aft {
     const std::uint32_t stamp = static_cast<std::uint32_t>(stats_.steps);
     {
       Timer t(o_.profile, stats_.t_octree);
-      front_.octree().query_items(C, reach, [&](const FaceOctree::Item& e) {
-        if (e.face != fid) near_.push_back(e);
-      });
+      front_.octree().collect(C, reach, fid, near_);
       // Front points near the ideal point, on the inner side of f. A vertex of several near
       // faces is looked at once: its mark comes before its point (a cache miss on large fronts).
+      // Neither pass branches on its data: whether a vertex was seen is as good as random, and
+      // that branch alone mispredicted some 100 times per tet on cube_u_m26.
       if (seen_.size() < points_.size() + 1) seen_.resize(points_.size() + 1, 0);
+      if (fresh_.size() < 3 * near_.size) fresh_.resize(3 * near_.size);
+      std::size_t fresh = 0;
       for (const FaceOctree::Item& g : near_)
         for (std::uint32_t v : g.v) {
-          if (seen_[v] == stamp || v == a || v == b || v == c) continue;
+          fresh_[fresh] = v;
+          fresh += static_cast<std::size_t>((seen_[v] != stamp) & (v != a) & (v != b) & (v != c));
           seen_[v] = stamp;
-          const Point3& p = points_[v];
-          if (dist2(C, p) > reach * reach) continue;
-          candidates_.push_back({v, dist2(P, p), 0, p});
         }
+      candidates_.resize(fresh);
+      std::size_t kept = 0;
+      for (std::size_t i = 0; i < fresh; ++i) {
+        const std::uint32_t v = fresh_[i];
+        const Point3 p = points_[v];
+        candidates_[kept] = {v, dist2(P, p), 0, p};
+        kept += static_cast<std::size_t>(!(dist2(C, p) > reach * reach));
+      }
+      candidates_.resize(kept);
     }
-    stats_.near_faces += near_.size();
+    stats_.near_faces += near_.size;
     const std::uint32_t new_id = static_cast<std::uint32_t>(points_.size());
     const std::size_t existing = candidates_.size();
     // A new point is a candidate only if no front point is nearer than `keep` (the finiteness
@@ -584,13 +593,20 @@ class Aft {
   }
   /// The tet is in conflict with front face g (balls and bounding boxes first).
   bool conflicts(const Probe& t, const FaceOctree::Item& g) {
+    return balls_meet(t, g) && boxes_and_tet_meet(t, g);
+  }
+  static bool balls_meet(const Probe& t, const FaceOctree::Item& g) {
     const double lim = t.radius + g.radius;
-    if (dist2(t.centre, g.centre) > lim * lim) return false;  // the balls are apart
-    // Disjoint bounding boxes (exact comparisons of the coordinates): no contact at all.
+    return !(dist2(t.centre, g.centre) > lim * lim);
+  }
+  /// conflicts() after the balls' test.
+  bool boxes_and_tet_meet(const Probe& t, const FaceOctree::Item& g) {
+    // Disjoint bounding boxes (exact comparisons of the coordinates): no contact at all. The
+    // six comparisons are combined without branches, and decide with one.
     const Point3 &x0 = points_[g.v[0]], &x1 = points_[g.v[1]], &x2 = points_[g.v[2]];
-    if (std::max({x0.x, x1.x, x2.x}) < t.lo.x || std::min({x0.x, x1.x, x2.x}) > t.hi.x ||
-        std::max({x0.y, x1.y, x2.y}) < t.lo.y || std::min({x0.y, x1.y, x2.y}) > t.hi.y ||
-        std::max({x0.z, x1.z, x2.z}) < t.lo.z || std::min({x0.z, x1.z, x2.z}) > t.hi.z)
+    if ((std::max({x0.x, x1.x, x2.x}) < t.lo.x) | (std::min({x0.x, x1.x, x2.x}) > t.hi.x) |
+        (std::max({x0.y, x1.y, x2.y}) < t.lo.y) | (std::min({x0.y, x1.y, x2.y}) > t.hi.y) |
+        (std::max({x0.z, x1.z, x2.z}) < t.lo.z) | (std::min({x0.z, x1.z, x2.z}) > t.hi.z))
       return false;
     ++stats_.conflict_tests;
     return t.tet(vertex(g.v[0], x0), vertex(g.v[1], x1), vertex(g.v[2], x2));
@@ -624,8 +640,18 @@ class Aft {
     {
       Timer t(o_.profile, stats_.t_intersection);
       const Probe tet = probe(a, b, c, d, pd);
-      for (const FaceOctree::Item& g : near_)
-        if (conflicts(tet, g)) {
+      // The balls first, for every near face without a branch on each (a quarter of them
+      // meet the tet's ball, as good as at random for the branch predictor), then the rest of
+      // conflicts() on those, in the same order.
+      if (touching_.size() < near_.size) touching_.resize(near_.size);
+      const FaceOctree::Item* items = near_.begin();
+      std::size_t n = 0;
+      for (std::size_t i = 0; i < near_.size; ++i) {
+        touching_[n] = static_cast<std::uint32_t>(i);
+        n += static_cast<std::size_t>(balls_meet(tet, items[i]));
+      }
+      for (std::size_t k = 0; k < n; ++k)
+        if (boxes_and_tet_meet(tet, items[touching_[k]])) {
           ++stats_.rejected_intersection;
           return false;
         }
@@ -776,7 +802,9 @@ class Aft {
   std::size_t input_points_ = 0;
   std::vector<char> tets_alive_;
   std::vector<std::uint32_t> seen_;  ///< per vertex, the step that last looked at it as a candidate
-  std::vector<FaceOctree::Item> near_;  ///< the front faces near the current one (copies)
+  std::vector<std::uint32_t> fresh_;  ///< the step's near vertices, each once (only grows)
+  std::vector<std::uint32_t> touching_;  ///< near_ faces whose balls meet a candidate's (only grows)
+  FaceOctree::Hits near_;  ///< the front faces near the current one (copies)
   std::vector<Candidate> candidates_;
   std::array<std::uint32_t, 3> closing_faces_{};  ///< suitable()'s front faces on the sides
 };
