@@ -1,7 +1,13 @@
 #include "tetfront/spatial/face_octree.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace tetfront {
 
@@ -79,6 +85,28 @@ FaceOctree::Coarse FaceOctree::prefilter(const Point3& x, double r) const {
   return q;
 }
 
+#if defined(__SSE2__)
+namespace {
+// For each mask of four lanes, the positions of its set bits in order (then zeros) and their
+// number: collect_node()'s compaction of a group's passing slots.
+struct Compact {
+  alignas(16) std::uint32_t slot[4];
+  std::uint32_t count;
+};
+constexpr std::array<Compact, 16> make_compact() {
+  std::array<Compact, 16> t{};
+  for (unsigned m = 0; m < 16; ++m) {
+    std::uint32_t c = 0;
+    for (std::uint32_t j = 0; j < 4; ++j)
+      if (m & (1u << j)) t[m].slot[c++] = j;
+    t[m].count = c;
+  }
+  return t;
+}
+constexpr std::array<Compact, 16> kCompact = make_compact();
+}  // namespace
+#endif
+
 void FaceOctree::collect_node(std::uint32_t n, const Point3& lo, double size, const Point3& x,
                               double r, const Coarse& q, std::uint32_t except, Hits& out) const {
   const Node& node = nodes_[n];
@@ -109,10 +137,21 @@ void FaceOctree::collect_node(std::uint32_t n, const Point3& lo, double size, co
           const F4 dx = l.x - qx, dy = l.y - qy, dz = l.z - qz, lim = qr + l.r;
           const I4 in = dx * dx + dy * dy + dz * dz <= lim * lim;
           const std::uint32_t base = static_cast<std::uint32_t>(4 * b);
+#if defined(__SSE2__)
+          // The lanes' mask picks the group's passing slots, in order, from a table: one
+          // store of four indices, of which the first popcount(mask) count.
+          const unsigned m = static_cast<unsigned>(_mm_movemask_ps(reinterpret_cast<__m128>(in)));
+          const __m128i idx = _mm_add_epi32(
+              _mm_load_si128(reinterpret_cast<const __m128i*>(kCompact[m].slot)),
+              _mm_set1_epi32(static_cast<int>(base)));
+          _mm_storeu_si128(reinterpret_cast<__m128i*>(pass + c), idx);
+          c += kCompact[m].count;
+#else
           for (int j = 0; j < 4; ++j) {
             pass[c] = base + static_cast<std::uint32_t>(j);
             c += static_cast<std::size_t>(in[j] & 1);
           }
+#endif
         }
         for (std::size_t t = 0; t < c; ++t) keep(pass[t]);
       }

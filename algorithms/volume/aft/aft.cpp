@@ -477,11 +477,12 @@ class Aft {
       // that branch alone mispredicted some 100 times per tet on cube_u_m26.
       if (seen_.size() < points_.size() + 1) seen_.resize(points_.size() + 1, 0);
       if (fresh_.size() < 3 * near_.size) fresh_.resize(3 * near_.size);
+      seen_[a] = seen_[b] = seen_[c] = stamp;  // f's own vertices are no candidates
       std::size_t fresh = 0;
       for (const FaceOctree::Item& g : near_)
         for (std::uint32_t v : g.v) {
           fresh_[fresh] = v;
-          fresh += static_cast<std::size_t>((seen_[v] != stamp) & (v != a) & (v != b) & (v != c));
+          fresh += static_cast<std::size_t>(seen_[v] != stamp);
           seen_[v] = stamp;
         }
       candidates_.resize(fresh);
