@@ -14,6 +14,7 @@ add_executable(mesh_tests
   mesh/test_io.cpp
   mesh/test_surface_check.cpp
   mesh/test_certificate.cpp
+  mesh/test_face_map.cpp
   mesh/test_atomic_file.cpp
 )
 target_include_directories(mesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,7 +1,6 @@
 # Volume mesher tests.
 add_executable(volume_tests test_aft.cpp
   test_background_size.cpp
-  test_face_table.cpp
   test_vertex_faces.cpp
   test_cgal_mesh3.cpp
   test_delaunay.cpp

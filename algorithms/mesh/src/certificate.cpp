@@ -10,6 +10,7 @@
 
 #include "tetfront/kernel/measures.hpp"
 #include "tetfront/mesh/face_key.hpp"
+#include "tetfront/mesh/face_map.hpp"
 #include "tetfront/kernel/predicates.hpp"
 
 namespace tetfront {
@@ -17,64 +18,6 @@ namespace {
 
 constexpr std::size_t kMaxProblemsPerKind = 10;
 constexpr double kVolumeTolerance = 1e-12;
-
-/// Records by face, in one flat array (open addressing, linear probing, at most 80% full): a
-/// look-up is one cache miss, where std::unordered_map had a bucket and a node, and no node is
-/// allocated per face (on cube_u_m53 the map's look-ups and frees were 41% of `tetfront mesh`'s
-/// L2 misses in callgrind's cache model).
-template <class V>
-class FlatFaceMap {
- public:
-  explicit FlatFaceMap(std::size_t expected) {
-    std::size_t capacity = 16;
-    while (capacity * 4 < expected * 5) capacity *= 2;
-    slots_.resize(capacity);
-  }
-  /// The record of k, value-initialised when new.
-  V& operator[](const FaceKey& k) {
-    if ((size_ + 1) * 5 > slots_.size() * 4) grow();
-    for (std::size_t i = home(k);; i = (i + 1) & mask()) {
-      Slot& s = slots_[i];
-      if (s.key.v[0] == kEmpty) {
-        s.key = k;
-        ++size_;
-        return s.value;
-      }
-      if (s.key == k) return s.value;
-    }
-  }
-  const V* find(const FaceKey& k) const {
-    for (std::size_t i = home(k);; i = (i + 1) & mask()) {
-      const Slot& s = slots_[i];
-      if (s.key.v[0] == kEmpty) return nullptr;
-      if (s.key == k) return &s.value;
-    }
-  }
-  /// visit(key, record) for every face, in slot order.
-  template <class Visit>
-  void for_each(Visit&& visit) const {
-    for (const Slot& s : slots_)
-      if (s.key.v[0] != kEmpty) visit(s.key, s.value);
-  }
-
- private:
-  static constexpr std::uint32_t kEmpty = 0xffffffffu;  // no vertex id is that large
-  struct Slot {
-    FaceKey key{{kEmpty, kEmpty, kEmpty}};
-    V value{};
-  };
-  std::size_t mask() const { return slots_.size() - 1; }
-  std::size_t home(const FaceKey& k) const { return FaceKeyHash{}(k) & mask(); }
-  void grow() {
-    std::vector<Slot> old(slots_.size() * 2);
-    old.swap(slots_);
-    size_ = 0;
-    for (const Slot& s : old)
-      if (s.key.v[0] != kEmpty) (*this)[s.key] = s.value;
-  }
-  std::vector<Slot> slots_;
-  std::size_t size_ = 0;
-};
 
 /// Neumaier's compensated sum.
 struct Sum {
@@ -178,30 +121,24 @@ double enclosed_volume(const TriangleSoup& s) {
 
 TriangleSoup boundary_of(const TetMesh& m) {
   // Labels come from the mesh's listed boundary triangles, where it has them.
-  std::unordered_map<FaceKey, int, FaceKeyHash> labels;
-  for (const Triangle& t : m.boundary) {
-    int o;
-    labels[face_key({t.v[0].value, t.v[1].value, t.v[2].value}, o)] = t.label;
-  }
-  std::unordered_map<FaceKey, std::pair<Triangle, int>, FaceKeyHash> faces;
-  faces.reserve(2 * m.tets.size());
+  FaceMap<int> labels(m.boundary.size(), 80);
+  for (const Triangle& t : m.boundary) labels[face_key({t.v[0].value, t.v[1].value, t.v[2].value})] = t.label;
+  // Each face with the first tet's orientation of it and the number of tets on it.
+  FaceMap<std::pair<Triangle, int>> faces(2 * m.tets.size() + 1, 80);
   for (std::size_t t = 0; t < m.tets.size(); ++t)
     for (int i = 0; i < 4; ++i) {
       const auto f = m.face({TetId(t), i});
-      int o;
-      const FaceKey k = face_key({f[0].value, f[1].value, f[2].value}, o);
-      auto [it, inserted] = faces.try_emplace(k, Triangle{f, 0}, 0);
-      ++it->second.second;
+      auto& entry = faces[face_key({f[0].value, f[1].value, f[2].value})];
+      if (entry.second++ == 0) entry.first = Triangle{f, 0};
     }
   TriangleSoup out;
   out.points = m.points;
-  for (const auto& [k, entry] : faces)
-    if (entry.second == 1) {
-      Triangle t = entry.first;
-      const auto l = labels.find(k);
-      if (l != labels.end()) t.label = l->second;
-      out.triangles.push_back(t);
-    }
+  faces.for_each([&](const FaceKey& k, const std::pair<Triangle, int>& entry) {
+    if (entry.second != 1) return;
+    Triangle t = entry.first;
+    if (const int* l = labels.find(k)) t.label = *l;
+    out.triangles.push_back(t);
+  });
   std::sort(out.triangles.begin(), out.triangles.end(), [](const Triangle& a, const Triangle& b) {
     return a.v < b.v;
   });
@@ -246,7 +183,7 @@ Certificate certify_partial(const TetMesh& m, const Front& front, const Triangle
     std::uint32_t first_tet = 0;
   };
   // A face is on two tets or on one tet and the surface or front: (4 N_T + N_S + N_F) / 2 faces.
-  FlatFaceMap<FaceUse> faces(2 * m.tets.size() + (front.triangles.size() + surface.triangles.size()) / 2 + 1);
+  FaceMap<FaceUse> faces(2 * m.tets.size() + (front.triangles.size() + surface.triangles.size()) / 2 + 1, 80);
   for (std::size_t t = 0; t < m.tets.size(); ++t)
     for (int i = 0; i < 4; ++i) {
       const auto f = m.face({TetId(t), i});

@@ -76,7 +76,7 @@ class Aft {
     for (const Triangle& t : input.triangles) {
       const std::array<std::uint32_t, 3> v{t.v[0].value, t.v[1].value, t.v[2].value};
       add_face(v, t.label, true);
-      input_index_.set(face_key(v), static_cast<std::uint32_t>(input_boundary_.size()));
+      input_index_[face_key(v)] = static_cast<std::uint32_t>(input_boundary_.size());
       input_boundary_.push_back({v, t.label});
     }
     input_points_ = points_.size();
@@ -354,9 +354,8 @@ class Aft {
       if (g != FrontState::kNone) {
         front_.remove(g);
       } else {
-        const std::uint32_t i = input_index_.get(face_key(s));
-        const bool input = i != aft::FaceTable::kNone;
-        add_face(s, input ? input_boundary_[i].second : 0, input);
+        const std::uint32_t* i = input_index_.find(face_key(s));
+        add_face(s, i ? input_boundary_[*i].second : 0, i != nullptr);
       }
     }
     tets_alive_[t] = 0;
@@ -795,7 +794,7 @@ class Aft {
   double floor_ = 0;      ///< the lowest quality the rounds relax to, and stars accept, now
   bool closing_ = false;            ///< the closing stage: more new-point candidates
   std::vector<std::pair<std::array<std::uint32_t, 3>, int>> input_boundary_;  ///< in input order
-  aft::FaceTable input_index_;  ///< input faces by vertex set: their index in input_boundary_
+  FaceMap<std::uint32_t> input_index_;  ///< input faces by vertex set: their index in input_boundary_
   std::vector<std::uint64_t> input_edges_;  ///< the input's edges (edge_key), sorted; see is_input_edge
   std::size_t budget_ = 0;       ///< tets at most (0: no budget)
   std::size_t test_budget_ = 0;  ///< conflict tests at most (with budget_)

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "tetfront/kernel/types.hpp"
-#include "face_table.hpp"
+#include "tetfront/mesh/face_map.hpp"
 #include "vertex_faces.hpp"
 #include "tetfront/mesh/face_key.hpp"
 #include "tetfront/spatial/face_octree.hpp"
@@ -111,7 +111,7 @@ class FrontState {
       faces_.push_back(f);
       live_.push_back(1);
     }
-    by_vertices_.set(face_key(v), id);
+    by_vertices_[face_key(v)] = id;
     octree_.insert(id, geo.centre, geo.radius, v);
     for (std::uint32_t x : v) {
       vertex_faces_.push(x, id);
@@ -134,7 +134,8 @@ class FrontState {
 
   /// The live face on the vertex set {a, b, c}, whatever its orientation, or kNone.
   std::uint32_t find(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
-    return by_vertices_.get(face_key({a, b, c}));
+    const std::uint32_t* id = by_vertices_.find(face_key({a, b, c}));
+    return id ? *id : kNone;
   }
 
   /// The smallest live, unvisited face, or kNone.
@@ -250,7 +251,7 @@ class FrontState {
   std::vector<Point3>& points_;
   std::vector<FaceRec> faces_;
   std::vector<std::uint8_t> live_;  ///< faces_[id].alive, packed for the scans
-  FaceTable by_vertices_;
+  FaceMap<std::uint32_t> by_vertices_;
   std::vector<std::uint32_t> free_;  ///< dead face slots
   VertexFaces vertex_faces_;
   QuadHeap heap_;
