@@ -226,9 +226,9 @@ class FrontState {
         const std::size_t first = 4 * i + 1;
         if (first >= size_) break;
         const std::size_t last = std::min(first + 4, size_);
+        // The smallest child by a select, not a branch: which child wins is as good as random.
         std::size_t best = first;
-        for (std::size_t c = first + 1; c < last; ++c)
-          if (at(best) > at(c)) best = c;
+        for (std::size_t c = first + 1; c < last; ++c) best = greater(at(best), at(c)) ? c : best;
         if (!(x > at(best))) break;
         at(i) = at(best);
         i = best;
@@ -237,6 +237,11 @@ class FrontState {
     }
 
    private:
+    /// x > y (HeapItem's order) with both comparisons evaluated, so that it compiles to flags
+    /// and a conditional move.
+    static bool greater(const HeapItem& x, const HeapItem& y) {
+      return (x.key > y.key) | ((x.key == y.key) & (x.id > y.id));
+    }
     // Entry i sits at position i + 3, so that the children 4i + 1 .. 4i + 4 of entry i fill
     // the line of positions 4(i + 1) .. 4(i + 1) + 3.
     static constexpr std::size_t kPad = 3;
