@@ -640,8 +640,8 @@ class Aft {
     {
       Timer t(o_.profile, stats_.t_intersection);
       const Probe tet = probe(a, b, c, d, pd);
-      // The balls first, for every near face without a branch on each (a quarter of them
-      // meet the tet's ball, as good as at random for the branch predictor), then the rest of
+      // The balls first, for every near face without a branch on each (whether a face's ball
+      // meets the tet's is as good as random to the branch predictor), then the rest of
       // conflicts() on those, in the same order.
       if (touching_.size() < near_.size) touching_.resize(near_.size);
       const FaceOctree::Item* items = near_.begin();
