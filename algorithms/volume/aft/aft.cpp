@@ -12,6 +12,7 @@
 
 #include "aft_stats.hpp"
 #include "front_state.hpp"
+#include "tetfront/mesh/face_map.hpp"
 #include "tetfront/kernel/measures.hpp"
 #include "tetfront/kernel/stats.hpp"
 

@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "tetfront/kernel/types.hpp"
-#include "tetfront/mesh/face_map.hpp"
 #include "vertex_faces.hpp"
 #include "tetfront/mesh/face_key.hpp"
 #include "tetfront/spatial/face_octree.hpp"
@@ -86,7 +85,6 @@ class FrontState {
   void reserve(std::size_t points, std::size_t faces) {
     faces_.reserve(faces);
     live_.reserve(faces);
-    by_vertices_.reserve(faces);
     vertex_faces_.reserve(points + points / 2);
     vertex_faces_.resize(points);
     heap_.reserve(faces);
@@ -111,7 +109,6 @@ class FrontState {
       faces_.push_back(f);
       live_.push_back(1);
     }
-    by_vertices_[face_key(v)] = id;
     octree_.insert(id, geo.centre, geo.radius, v);
     for (std::uint32_t x : v) {
       vertex_faces_.push(x, id);
@@ -125,17 +122,29 @@ class FrontState {
     FaceRec& f = faces_[id];
     f.alive = false;
     live_[id] = 0;
-    by_vertices_.erase(face_key(f.v));
     octree_.remove(id);
     for (std::uint32_t x : f.v) vertex_faces_.erase(x, id);
     free_.push_back(id);
     --alive_;
   }
 
-  /// The live face on the vertex set {a, b, c}, whatever its orientation, or kNone.
+  /// The live face on the vertex set {a, b, c}, whatever its orientation, or kNone. It is
+  /// looked for among the faces at whichever of the three vertices has the fewest (a front
+  /// holds at most one face per vertex set). Those lists and records are mostly in cache
+  /// already where the AFT asks, where a hash table of all the front's faces was a cache miss
+  /// per look-up (on cube_u_m53 a quarter of the method's L2 misses in callgrind's model).
   std::uint32_t find(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
-    const std::uint32_t* id = by_vertices_.find(face_key({a, b, c}));
-    return id ? *id : kNone;
+    if (a == b || b == c || a == c) return kNone;
+    std::uint32_t x = a, y = b, z = c;
+    std::uint32_t n = vertex_faces_.count(a);
+    if (const std::uint32_t nb = vertex_faces_.count(b); nb < n) x = b, y = c, z = a, n = nb;
+    if (const std::uint32_t nc = vertex_faces_.count(c); nc < n) x = c, y = a, z = b, n = nc;
+    if (n == 0) return kNone;
+    for (std::uint32_t g : vertex_faces_.at(x)) {
+      const auto& v = faces_[g].v;
+      if ((v[0] == y || v[1] == y || v[2] == y) && (v[0] == z || v[1] == z || v[2] == z)) return g;
+    }
+    return kNone;
   }
 
   /// The smallest live, unvisited face, or kNone.
@@ -256,7 +265,6 @@ class FrontState {
   std::vector<Point3>& points_;
   std::vector<FaceRec> faces_;
   std::vector<std::uint8_t> live_;  ///< faces_[id].alive, packed for the scans
-  FaceMap<std::uint32_t> by_vertices_;
   std::vector<std::uint32_t> free_;  ///< dead face slots
   VertexFaces vertex_faces_;
   QuadHeap heap_;

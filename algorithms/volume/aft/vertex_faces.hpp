@@ -61,6 +61,8 @@ class VertexFaces {
     return {list.data(), list.size()};
   }
   bool empty(std::uint32_t v) const { return v >= slots_.size() || slots_[v].n == 0; }
+  /// The number of faces at v (0 for a vertex never pushed).
+  std::uint32_t count(std::uint32_t v) const { return v < slots_.size() ? slots_[v].n : 0; }
 
  private:
   struct alignas(64) Slot {
