@@ -65,8 +65,8 @@ TEST_P(FaceOctreeQueries, MatchBruteForce) {
       }
       std::vector<std::uint32_t> got, want;
       t.query(x, q, [&](std::uint32_t f) { got.push_back(f); });
-      // collect(): the same faces in the same order, less the one excepted (found or not),
-      // appended to what the buffer held.
+      // collect() with a face excepted: query()'s faces in the same order less that one
+      // (found or not), in a buffer reused and cleared as the AFT does.
       const std::uint32_t except = got.empty() || u(rng) < 0.3
                                        ? static_cast<std::uint32_t>(u(rng) * double(faces.size()))
                                        : got[static_cast<std::size_t>(u(rng) * double(got.size())) % got.size()];

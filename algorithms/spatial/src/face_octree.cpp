@@ -123,8 +123,10 @@ void FaceOctree::collect_node(std::uint32_t n, const Point3& lo, double size, co
     if (!q.on) {
       for (std::size_t i = 0; i < nf; ++i) keep(i);
     } else {
-      // The slots that pass the single-precision test, compacted a chunk of lanes at a time,
-      // then tested exactly in slot order. Empty lanes (past nf) have NaN centres and fail.
+      // The slots that pass the single-precision test (a quarter of the instructions and a
+      // third of the memory of the exact one), compacted a chunk of lanes at a time, then
+      // tested exactly in slot order: the faces kept and their order are those of the exact
+      // test alone. Empty lanes (past nf) have NaN centres and fail.
       const F4 qx = F4{} + q.x, qy = F4{} + q.y, qz = F4{} + q.z, qr = F4{} + q.r;
       constexpr std::size_t kChunk = 16;
       std::uint32_t pass[4 * kChunk];
@@ -158,8 +160,11 @@ void FaceOctree::collect_node(std::uint32_t n, const Point3& lo, double size, co
     }
     out.size = k;
   }
-  // The children to visit, as a bit mask found without branches (see query_node: the same
-  // distances, summed in the same order), their memory prefetched before the first descent.
+  // Faces below a child have centres in its cell and radius <= its size times 2^-coarser (a
+  // face sits `coarser` levels above its own): a child is visited when its cell, grown by
+  // that, meets the query ball. The children to visit are a bit mask found without branches,
+  // and their memory is prefetched before the first descent, so that the cache misses of a
+  // large tree overlap instead of following one another.
   const double half = size / 2;
   const double reach = r + half * radius_bound_;
   const double rr = reach * reach;

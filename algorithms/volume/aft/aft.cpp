@@ -232,11 +232,10 @@ class Aft {
           SignSet::of(Sign::Positive).bits)
         return false;
       const Probe tet = probe(f[0], f[1], f[2], apex, pd, false);
-      bool clash = false;
-      front_.octree().query_items(tet.centre, tet.radius, [&](const FaceOctree::Item& g) {
-        if (!clash && g.face != comp[i] && conflicts(tet, g)) clash = true;
-      });
-      if (clash) return false;
+      near_.clear();
+      front_.octree().collect(tet.centre, tet.radius, comp[i], near_);
+      for (const FaceOctree::Item& g : near_)
+        if (conflicts(tet, g)) return false;
     }
     if (use_new) {
       points_.push_back(pd);
@@ -805,7 +804,7 @@ class Aft {
   std::vector<std::uint32_t> seen_;  ///< per vertex, the step that last looked at it as a candidate
   std::vector<std::uint32_t> fresh_;  ///< the step's near vertices, each once (only grows)
   std::vector<std::uint32_t> touching_;  ///< near_ faces whose balls meet a candidate's (only grows)
-  FaceOctree::Hits near_;  ///< the front faces near the current one (copies)
+  FaceOctree::Hits near_;  ///< the front faces near the current face or star tet (copies)
   std::vector<Candidate> candidates_;
   std::array<std::uint32_t, 3> closing_faces_{};  ///< suitable()'s front faces on the sides
 };

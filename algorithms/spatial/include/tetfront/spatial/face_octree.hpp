@@ -11,10 +11,6 @@
 #include <cstdint>
 #include <vector>
 
-#if defined(__SSE__)
-#include <xmmintrin.h>
-#endif
-
 #include "tetfront/kernel/types.hpp"
 
 namespace tetfront {
@@ -29,7 +25,7 @@ class FaceOctree {
   /// than c = 1 on cube_u_m53 and m107, c = 3 slower again).
   FaceOctree(const Point3& lo, double H, int max_level = 24, int coarser = 0);
 
-  /// `vertices` is carried along and handed back by query_items (so that a caller need not look
+  /// `vertices` is carried along and handed back by collect (so that a caller need not look
   /// the face up again: on large fronts that look-up is a cache miss per face).
   void insert(std::uint32_t face, const Point3& centre, double radius,
               const std::array<std::uint32_t, 3>& vertices = {});
@@ -47,17 +43,6 @@ class FaceOctree {
     std::array<std::uint32_t, 3> v;
   };
 
-  /// Calls visit(face) for every face with |centre - x| <= r + radius.
-  template <class Visit>
-  void query(const Point3& x, double r, Visit&& visit) const {
-    query_items(x, r, [&](const Item& e) { visit(e.face); });
-  }
-  /// Calls visit(item) for every face with |centre - x| <= r + radius.
-  template <class Visit>
-  void query_items(const Point3& x, double r, Visit&& visit) const {
-    query_node(0, lo_, H_, x, r, prefilter(x, r), visit);
-  }
-
   /// The faces a collect() found: items[0, size). The vector only grows, so that a query does
   /// not first initialise the memory it then writes.
   struct Hits {
@@ -67,12 +52,20 @@ class FaceOctree {
     const Item* end() const { return items.data() + size; }
     void clear() { size = 0; }
   };
-  /// Appends to `out` every face other than `except` with |centre - x| <= r + radius, in the
-  /// order query_items visits them. The scans take no branch on a face's outcome: a face
-  /// found is written and the count advanced by the test's result (on cube_u_m26 the
-  /// per-face branches of query_items mispredicted some 150 times per tet).
+  /// Appends to `out` every face other than `except` with |centre - x| <= r + radius: node by
+  /// node depth first, children in index order, a node's faces in slot order. The scans take
+  /// no branch on a face's outcome: a face found is written and the count advanced by the
+  /// test's result (on cube_u_m26 a visitor's branch per face mispredicted some 150 times per
+  /// tet).
   void collect(const Point3& x, double r, std::uint32_t except, Hits& out) const {
     collect_node(0, lo_, H_, x, r, prefilter(x, r), except, out);
+  }
+  /// Calls visit(face) for every face with |centre - x| <= r + radius, in collect()'s order.
+  template <class Visit>
+  void query(const Point3& x, double r, Visit&& visit) const {
+    Hits hits;
+    collect(x, r, kNone, hits);
+    for (const Item& e : hits) visit(e.face);
   }
 
   /// The level of a face of radius R (exposed for tests).
@@ -101,11 +94,6 @@ class FaceOctree {
     std::uint32_t level = 0;
   };
 
-  /// Distance from v to the interval [lo, lo + size] (plain comparisons: std::fmax is a call).
-  static double gap(double lo, double size, double v) {
-    return v < lo ? lo - v : (v > lo + size ? v - (lo + size) : 0.0);
-  }
-
   /// A query's ball in single precision for the lanes' test, with the margin that makes it
   /// conservative: every face the exact test passes passes this one (see prefilter()).
   struct Coarse {
@@ -119,69 +107,6 @@ class FaceOctree {
     const double ex = e.centre.x - x.x, ey = e.centre.y - x.y, ez = e.centre.z - x.z;
     const double lim = r + e.radius;
     return ex * ex + ey * ey + ez * ez <= lim * lim;
-  }
-
-  /// Calls visit(e) for every face of the node that meets the ball (x, r). Four faces at a time
-  /// pass the single-precision test first (a quarter of the instructions and a third of the
-  /// memory of the exact one); only those that pass are tested exactly, in slot order, so the
-  /// faces visited and their order are those of the exact test alone.
-  template <class Visit>
-  static void scan(const Node& node, const Point3& x, double r, const Coarse& q, Visit& visit) {
-    const std::size_t n = node.faces.size();
-    if (!q.on) {
-      for (const Item& e : node.faces)
-        if (meets(e, x, r)) visit(e);
-      return;
-    }
-    const F4 qx = F4{} + q.x, qy = F4{} + q.y, qz = F4{} + q.z, qr = F4{} + q.r;
-    for (std::size_t b = 0; b < node.lanes.size(); ++b) {
-      const Lanes& l = node.lanes[b];
-      const F4 dx = l.x - qx, dy = l.y - qy, dz = l.z - qz, lim = qr + l.r;
-      const I4 pass = dx * dx + dy * dy + dz * dz <= lim * lim;
-#if defined(__SSE__)
-      unsigned mask = static_cast<unsigned>(_mm_movemask_ps(reinterpret_cast<__m128>(pass)));
-#else
-      unsigned mask = (pass[0] & 1u) | (pass[1] & 2u) | (pass[2] & 4u) | (pass[3] & 8u);
-#endif
-      while (mask != 0) {
-        const std::size_t i = 4 * b + static_cast<std::size_t>(__builtin_ctz(mask));
-        mask &= mask - 1;
-        if (i < n && meets(node.faces[i], x, r)) visit(node.faces[i]);
-      }
-    }
-  }
-
-  template <class Visit>
-  void query_node(std::uint32_t n, const Point3& lo, double size, const Point3& x, double r,
-                  const Coarse& q, Visit& visit) const {
-    const Node& node = nodes_[n];
-    scan(node, x, r, q, visit);
-    // Faces below a child have centres in its cell and radius <= its size times 2^-coarser
-    // (a face sits `coarser` levels above its own). The children to visit are found first and
-    // their memory prefetched, so that the cache misses of a large tree overlap instead of
-    // following one another.
-    const double half = size / 2;
-    const double reach = r + half * radius_bound_;
-    int visit_list[8], count = 0;
-    for (int i = 0; i < 8; ++i) {
-      if (node.below[i] == 0) continue;
-      const double cx = lo.x + (i & 1 ? half : 0), cy = lo.y + (i & 2 ? half : 0),
-                   cz = lo.z + (i & 4 ? half : 0);
-      const double dx = gap(cx, half, x.x), dy = gap(cy, half, x.y), dz = gap(cz, half, x.z);
-      if (dx * dx + dy * dy + dz * dz > reach * reach) continue;
-      visit_list[count++] = i;
-      __builtin_prefetch(&nodes_[node.child[i]]);
-    }
-    for (int k = 0; k < count; ++k) {
-      const Node& c = nodes_[node.child[visit_list[k]]];
-      if (!c.lanes.empty()) __builtin_prefetch(c.lanes.data());
-    }
-    for (int k = 0; k < count; ++k) {
-      const int i = visit_list[k];
-      const Point3 clo{lo.x + (i & 1 ? half : 0), lo.y + (i & 2 ? half : 0),
-                       lo.z + (i & 4 ? half : 0)};
-      query_node(node.child[i], clo, half, x, r, q, visit);
-    }
   }
 
   void collect_node(std::uint32_t n, const Point3& lo, double size, const Point3& x, double r,
