@@ -109,11 +109,11 @@ struct AftOptions {
   ///   it is off. A size function may ask for a finer mesh than the surface, so the test is for
   ///   the coarsening size only.
   double max_front_per_face = 0;
-  /// Repair cycles when the front is stuck: the tets around the leftover are taken out and the
-  /// larger cavity meshed again (0: the plain method, which stops where it is stuck).
   /// Coarsening: a face's h is at least this fraction of the mean h of the front faces that
   /// share a vertex with it (0: the face's own h only).
   double size_smoothing = 1.0;
+  /// Repair cycles when the front is stuck: the tets around the leftover are taken out and the
+  /// larger cavity meshed again (0: the plain method, which stops where it is stuck).
   int repairs = 24;
   /// In the first `strict_repairs` cycles (and the stage before them) no tet below
   /// first_round_quality is made; after them the thresholds relax down to min_quality.
