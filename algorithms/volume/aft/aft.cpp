@@ -523,10 +523,11 @@ class Aft {
       if (count > 3)
         propose({g.x / double(count), g.y / double(count), g.z / double(count)}, rho_);
     }
+    // quality(pa, pc, pb, x) with the face's own edges measured once (the same bits).
+    const FaceQuality fq(pa, pc, pb);
     if (o_.order == CandidateOrder::Quality) {
-      for (Candidate& k : candidates_)
-        k.q = k.v == new_id ? o_.new_point_weight * quality(pa, pc, pb, k.p)
-                            : quality(pa, pc, pb, points_[k.v]);
+      for (Candidate& k : candidates_)  // k.p: the point, new or existing
+        k.q = k.v == new_id ? o_.new_point_weight * fq.at(k.p) : fq.at(k.p);
       stable_sort_small(candidates_.begin(), candidates_.end(),
                         [](const Candidate& x, const Candidate& y) { return x.q > y.q; });
     } else {
@@ -543,7 +544,7 @@ class Aft {
     const std::size_t first = candidates_.size();
     for (double t : {1.0, 0.7, 0.45}) propose(on_normal(t * h), std::max(rho_, o_.fallback_keep * h));
     for (std::size_t i = first; i < candidates_.size(); ++i)
-      candidates_[i].q = quality(pa, pc, pb, candidates_[i].p);
+      candidates_[i].q = fq.at(candidates_[i].p);
     stable_sort_small(candidates_.begin() + first, candidates_.end(),
                       [](const Candidate& x, const Candidate& y) { return x.q > y.q; });
     return try_candidates(fid, a, b, c, first);
