@@ -296,6 +296,28 @@ TEST(Intersection, PolicyByName) {
     }));
 }
 
+// The failsafe policy counts its calls: decided by the filter, or uncertain (a point one ulp off
+// a plane through three others, which no error bound can separate from the plane); the exact
+// policy never counts an uncertain call.
+TEST(Intersection, FailsafeCountsItsUncertainCalls) {
+  const Point3 a{0.1, 0.2, 0.3}, b{1.7, 0.4, 0.9}, c{0.3, 1.9, 0.6};
+  const Point3 on{(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3, (a.z + b.z + c.z) / 3};
+  const Point3 off{on.x, on.y, on.z + 1};
+  reset_predicate_stats();
+  EXPECT_EQ(Failsafe::orient3d(a, b, c, off).bits, SignSet::of(orient3d(a, b, c, off)).bits);
+  EXPECT_EQ(Failsafe::orient3d(a, b, c, on).bits, SignSet::any().bits);
+  const filter::Plane s = filter::plane(a, b, c);
+  EXPECT_EQ(Failsafe::orient3d(s, a, b, c, on).bits, SignSet::any().bits);
+  const PredicateStats& st = predicate_stats();
+  const auto exact_filter = st.at(PredicateKind::Orient3d, Layer::Filter);  // orient3d() above
+  EXPECT_EQ(st.at(PredicateKind::Orient3d, Layer::Uncertain), 2u);
+  EXPECT_EQ(exact_filter, 2u);  // Failsafe's certain call and the exact oracle's
+  reset_predicate_stats();
+  EXPECT_NE(Exact::orient3d(a, b, c, on).bits, SignSet::any().bits);
+  EXPECT_EQ(predicate_stats().at(PredicateKind::Orient3d, Layer::Uncertain), 0u);
+  EXPECT_EQ(predicate_stats().calls(PredicateKind::Orient3d), 1u);
+}
+
 // The failsafe policy never misses a conflict the exact one finds: 10^6 mixed cases, most of
 // them on grids (touching, coplanar) or one ulp from them.
 TEST(Intersection, FailsafeNeverMissesAConflict) {

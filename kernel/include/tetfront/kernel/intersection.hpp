@@ -98,19 +98,22 @@ struct Exact {
 
 struct Failsafe {
   static constexpr std::string_view name = "failsafe";
-  static SignSet from(filter::Filtered f) {
-    return f == filter::Filtered::Uncertain ? SignSet::any()
-                                            : SignSet::of(static_cast<Sign>(static_cast<int>(f)));
+  /// The filter's answer as a sign set, counted in the predicate statistics (Layer::Filter or
+  /// Layer::Uncertain).
+  static SignSet from(filter::Filtered f, PredicateKind k) {
+    const bool uncertain = f == filter::Filtered::Uncertain;
+    detail::count(k, uncertain ? Layer::Uncertain : Layer::Filter);
+    return uncertain ? SignSet::any() : SignSet::of(static_cast<Sign>(static_cast<int>(f)));
   }
   static SignSet orient2d(const Point2& a, const Point2& b, const Point2& c) {
-    return from(filter::orient2d(a, b, c));
+    return from(filter::orient2d(a, b, c), PredicateKind::Orient2d);
   }
   static SignSet orient3d(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
-    return from(filter::orient3d(a, b, c, d));
+    return from(filter::orient3d(a, b, c, d), PredicateKind::Orient3d);
   }
   static SignSet orient3d(const filter::Plane& s, const Point3&, const Point3&, const Point3&,
                           const Point3& x) {
-    return from(filter::orient3d(s, x));
+    return from(filter::orient3d(s, x), PredicateKind::Orient3d);
   }
 };
 

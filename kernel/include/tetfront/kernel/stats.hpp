@@ -14,7 +14,9 @@ namespace tetfront {
 enum class PredicateKind : int { Orient2d = 0, Orient3d, Incircle, Insphere, InsphereSos, Count };
 // Adaptive: the determinant evaluated exactly from the rounded coordinate differences, decided
 // by a tight error bound (or exactly when no difference was rounded); orient3d and insphere.
-enum class Layer : int { Filter = 0, Adaptive, Expansion, Gmp, Perturbation, Count };
+// Uncertain: the failsafe policy's calls the filter could not decide (their sign is taken as
+// any of -, 0, +; see intersection.hpp); the exact predicates never count it.
+enum class Layer : int { Filter = 0, Adaptive, Expansion, Gmp, Perturbation, Uncertain, Count };
 
 constexpr std::string_view name(PredicateKind k) {
   constexpr std::array<std::string_view, 5> names{"orient2d", "orient3d", "incircle", "insphere",
@@ -22,8 +24,8 @@ constexpr std::string_view name(PredicateKind k) {
   return names[static_cast<int>(k)];
 }
 constexpr std::string_view name(Layer l) {
-  constexpr std::array<std::string_view, 5> names{"filter", "adaptive", "expansion", "gmp",
-                                                  "perturbation"};
+  constexpr std::array<std::string_view, 6> names{"filter",       "adaptive", "expansion", "gmp",
+                                                  "perturbation", "uncertain"};
   return names[static_cast<int>(l)];
 }
 
