@@ -81,6 +81,21 @@ TEST_P(AftPolicies, StructuredCubeCloses) {
   EXPECT_GT(x.r.stats.at("stars") + x.r.stats.at("repairs"), 0);
 }
 
+// sphere(4) with k = 2 is coarser than its surface allows: the AFT leaves 14 faces. After the
+// strict cycles, the repairs come to a cycle that opens the same cavity and leaves the same
+// front as the one before; they stop there (21 cycles, not all 24, the same 7,338 tets).
+TEST(Aft, RepairsStopAtARepeatedCycle) {
+  const TriangleSoup s = make_icosphere(4);
+  AftOptions o;
+  o.size.k = 2.0;
+  const Outcome x = mesh(s, o);
+  report("sphere(4), k = 2", s, x);
+  EXPECT_TRUE(x.c.valid) << first_problem(x.c);
+  EXPECT_GT(x.r.leftover.triangles.size(), 0u);
+  EXPECT_GT(x.r.stats.at("repairs"), o.strict_repairs);
+  EXPECT_LT(x.r.stats.at("repairs"), o.repairs);
+}
+
 TEST_P(AftPolicies, PlainMethodLeavesACertifiedPartialMesh) {
   // The paper's method alone (no stars, no repairs) stops where it is stuck; what it leaves
   // is still exactly the rest of the volume.

@@ -113,7 +113,9 @@ struct AftOptions {
   /// share a vertex with it (0: the face's own h only).
   double size_smoothing = 1.0;
   /// Repair cycles when the front is stuck: the tets around the leftover are taken out and the
-  /// larger cavity meshed again (0: the plain method, which stops where it is stuck).
+  /// larger cavity meshed again (0: the plain method, which stops where it is stuck). After
+  /// the strict cycles, a cycle at the widest opening that repeats the one before (the same
+  /// cavity opened, the same front left, by coordinates) ends them: the next would repeat it.
   int repairs = 24;
   /// In the first `strict_repairs` cycles (and the stage before them) no tet below
   /// first_round_quality is made; after them the thresholds relax down to min_quality.
