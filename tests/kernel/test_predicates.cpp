@@ -282,6 +282,57 @@ TEST(Predicates, MixedMagnitudesAndAxisDegeneracies) {
   EXPECT_EQ(mismatches, 0u);
 }
 
+// Points that share coordinates with the first one: the differences have exact zeros in every
+// pattern. Where the pattern alone makes the determinant zero (a point equal to the first, two
+// differences along one axis: three points on an axis-parallel line, a column of zeros) the
+// filters answer Zero themselves; elsewhere a certain answer is the oracle's sign. Checked for
+// filter::orient3d, its plane form and filter::orient2d, with coordinates of mixed magnitudes.
+TEST(Predicates, ZeroPatternsAreCertifiedByTheFilters) {
+  auto rng = seeded_rng(27);
+  auto coordinate = [&](int i) { return i % 4 == 0 ? mixed_magnitude(rng) : uniform(rng, -8, 8); };
+  std::size_t wrong = 0, structural = 0, structural_zero = 0, cases = 0;
+  auto check = [&](filter::Filtered f, Sign truth, bool singular, const char* what) {
+    ++cases;
+    structural += singular;
+    structural_zero += singular && f == filter::Filtered::Zero;
+    const bool ok = singular ? f == filter::Filtered::Zero && truth == Sign::Zero
+                             : f == filter::Filtered::Uncertain || static_cast<int>(f) == static_cast<int>(truth);
+    if (!ok && ++wrong <= 5) ADD_FAILURE() << what << ": filter " << int(f) << ", oracle " << truth;
+  };
+  for (int i = 0; i < 200'000; ++i) {
+    const Point3 a{coordinate(i), coordinate(i), coordinate(i)};
+    Point3 p[3];
+    unsigned rows[3];
+    for (int k = 0; k < 3; ++k) {
+      const unsigned keep = static_cast<unsigned>(uniform_int(rng, 0, 7));  // axes equal to a's
+      p[k] = {keep & 1 ? a.x : coordinate(i), keep & 2 ? a.y : coordinate(i), keep & 4 ? a.z : coordinate(i)};
+      rows[k] = filter::nonzero_axes(p[k].x - a.x, p[k].y - a.y, p[k].z - a.z);
+    }
+    // Zero by its pattern: every one of the six terms of the expansion has a zero factor.
+    bool singular = true;
+    for (const auto& s : {std::array{0, 1, 2}, std::array{0, 2, 1}, std::array{1, 0, 2},
+                          std::array{1, 2, 0}, std::array{2, 0, 1}, std::array{2, 1, 0}})
+      singular = singular && !((rows[0] >> s[0] & 1) && (rows[1] >> s[1] & 1) && (rows[2] >> s[2] & 1));
+    EXPECT_EQ(filter::singular_pattern(rows[0], rows[1], rows[2]), singular);
+    const Sign truth = oracle_orient3d(a, p[0], p[1], p[2]);
+    check(filter::orient3d(a, p[0], p[1], p[2]), truth, singular, "orient3d");
+    check(filter::orient3d(filter::plane(a, p[0], p[1]), p[2]), truth, singular, "plane orient3d");
+    const Point2 a2{a.x, a.y}, b2{p[0].x, p[0].y}, c2{p[1].x, p[1].y};
+    const bool singular2 = (b2 == a2) || (c2 == a2) || (b2.x == a2.x && c2.x == a2.x) ||
+                           (b2.y == a2.y && c2.y == a2.y);
+    check(filter::orient2d(a2, b2, c2), oracle_orient2d(a2, b2, c2), singular2, "orient2d");
+  }
+  std::cout << "[ tally    ] zero patterns: " << cases << " cases, " << structural
+            << " zero by their pattern, " << structural_zero << " certified zero, " << wrong
+            << " wrong\n";
+  EXPECT_EQ(wrong, 0u);
+  EXPECT_GT(structural, 50'000u);
+  // Three points on a line along z through a, the fourth anywhere: zero without the exact layers.
+  const Point3 a{0.1, 0.3, 0.7}, b{0.1, 0.3, 1.9}, c{0.1, 0.3, -2.3}, d{5.2, -1.1, 0.4};
+  EXPECT_EQ(filter::orient3d(a, b, d, c), filter::Filtered::Zero);
+  EXPECT_EQ(filter::orient3d(filter::plane(a, d, b), c), filter::Filtered::Zero);
+}
+
 TEST(Predicates, NonFiniteInputIsRejected) {
   const Point3 a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0}, d{0, 0, NAN};
   EXPECT_THROW(orient3d(a, b, c, d), std::invalid_argument);

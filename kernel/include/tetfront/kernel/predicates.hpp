@@ -78,8 +78,28 @@ inline double max2(double a, double b) { return a > b ? a : b; }
 inline double max3(double a, double b, double c) { return max2(max2(a, b), c); }
 inline double max4(double a, double b, double c, double d) { return max2(max2(a, b), max2(c, d)); }
 
-// Each filter returns Zero only when the determinant is exactly zero (an axis with all
-// differences zero), Uncertain when the exact layers must decide.
+// Each filter returns Zero only when the determinant is exactly zero, Uncertain when the exact
+// layers must decide. A determinant of the coordinate differences is exactly zero, whatever
+// their values, when its pattern of zero entries leaves no term of its expansion nonzero: a
+// column of zeros (an axis with all differences zero), or, for orient2d and orient3d, rows of
+// zeros within too few columns (a point equal to the first; two difference vectors along the
+// same coordinate axis, i.e. three points on a line parallel to it, as on the edges of a box).
+// The zero entries are exact: a rounded difference is zero only when the coordinates are
+// equal. The rows' pattern is looked at only where the bound alone leaves the sign uncertain.
+
+/// The nonzero entries of a difference vector, one bit per axis.
+inline unsigned nonzero_axes(double x, double y, double z) {
+  return static_cast<unsigned>(x != 0) | static_cast<unsigned>(y != 0) << 1 |
+         static_cast<unsigned>(z != 0) << 2;
+}
+/// Whether a 3 x 3 determinant with rows' nonzero axes r0, r1, r2 is zero by its pattern: no
+/// permutation picks a nonzero entry in every row (Hall: some set of rows has its nonzeros in
+/// fewer columns than rows).
+inline bool singular_pattern(unsigned r0, unsigned r1, unsigned r2) {
+  auto two = [](unsigned m) { return (m & (m - 1)) != 0; };
+  return r0 == 0 || r1 == 0 || r2 == 0 || !two(r0 | r1) || !two(r0 | r2) || !two(r1 | r2) ||
+         (r0 | r1 | r2) != 7;
+}
 
 inline Filtered orient2d(const Point2& a, const Point2& b, const Point2& c) {
   const double bax = b.x - a.x, bay = b.y - a.y;
@@ -88,11 +108,16 @@ inline Filtered orient2d(const Point2& a, const Point2& b, const Point2& c) {
   const double mx = max2(std::fabs(bax), std::fabs(cax));
   const double my = max2(std::fabs(bay), std::fabs(cay));
   const double lo = mx < my ? mx : my, hi = mx < my ? my : mx;
+  Filtered f;
   if (!(lo >= orient2d_lo && hi <= orient2d_hi)) {
     if (lo == 0) return Filtered::Zero;
-    return Filtered::Uncertain;
+    f = Filtered::Uncertain;
+  } else {
+    f = classify(det, orient2d_c * mx * my);
   }
-  return classify(det, orient2d_c * mx * my);
+  if (f == Filtered::Uncertain && ((bax == 0 && bay == 0) || (cax == 0 && cay == 0)))
+    return Filtered::Zero;  // b or c equal to a
+  return f;
 }
 
 /// orient3d's guards and bound, given det and the per-axis maxima of the differences.
@@ -118,7 +143,11 @@ inline Filtered orient3d(const Point3& a, const Point3& b, const Point3& c, cons
   const double mx = max3(std::fabs(bax), std::fabs(cax), std::fabs(dax));
   const double my = max3(std::fabs(bay), std::fabs(cay), std::fabs(day));
   const double mz = max3(std::fabs(baz), std::fabs(caz), std::fabs(daz));
-  return classify_orient3d(det, mx, my, mz);
+  const Filtered f = classify_orient3d(det, mx, my, mz);
+  if (f == Filtered::Uncertain &&
+      singular_pattern(nonzero_axes(bax, bay, baz), nonzero_axes(cax, cay, caz), nonzero_axes(dax, day, daz)))
+    return Filtered::Zero;
+  return f;
 }
 
 /// orient3d(p, q, r, .) with the part that does not depend on the fourth point computed once:
@@ -133,6 +162,7 @@ struct Plane {
   Point3 p;
   double nx, ny, nz;  ///< the minors: u x v as computed
   double mx, my, mz;  ///< max(|u_axis|, |v_axis|)
+  unsigned nu, nv;    ///< nonzero_axes of u and of v
 };
 
 inline Plane plane(const Point3& p, const Point3& q, const Point3& r) {
@@ -144,7 +174,9 @@ inline Plane plane(const Point3& p, const Point3& q, const Point3& r) {
           ux * vy - uy * vx,
           max2(std::fabs(ux), std::fabs(vx)),
           max2(std::fabs(uy), std::fabs(vy)),
-          max2(std::fabs(uz), std::fabs(vz))};
+          max2(std::fabs(uz), std::fabs(vz)),
+          nonzero_axes(ux, uy, uz),
+          nonzero_axes(vx, vy, vz)};
 }
 
 inline Filtered orient3d(const Plane& s, const Point3& x) {
@@ -153,7 +185,10 @@ inline Filtered orient3d(const Plane& s, const Point3& x) {
   const double mx = max2(s.mx, std::fabs(wx));
   const double my = max2(s.my, std::fabs(wy));
   const double mz = max2(s.mz, std::fabs(wz));
-  return classify_orient3d(det, mx, my, mz);
+  const Filtered f = classify_orient3d(det, mx, my, mz);
+  if (f == Filtered::Uncertain && singular_pattern(s.nu, s.nv, nonzero_axes(wx, wy, wz)))
+    return Filtered::Zero;
+  return f;
 }
 
 inline Filtered incircle(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
