@@ -50,24 +50,6 @@ Ball ball(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
 using aft::Stats;
 using aft::Timer;
 
-/// std::stable_sort's order without its temporary buffer: insertion sort up to 48 elements
-/// (the candidates of a step, usually some dozens; the buffer was a malloc and free per step,
-/// and the frees fed malloc_consolidate's scattered walks on large fronts).
-template <class It, class Less>
-void stable_sort_small(It first, It last, Less less) {
-  if (last - first > 48) {
-    std::stable_sort(first, last, less);
-    return;
-  }
-  if (first == last) return;
-  for (It i = std::next(first); i != last; ++i) {
-    auto x = std::move(*i);
-    It j = i;
-    for (; j != first && less(x, *(j - 1)); --j) *j = std::move(*(j - 1));
-    *j = std::move(x);
-  }
-}
-
 template <class Policy>
 class Aft {
  public:
@@ -564,19 +546,19 @@ class Aft {
     }
     // quality(pa, pc, pb, x) with the face's own edges measured once (the same bits).
     const FaceQuality fq(pa, pc, pb);
+    auto better = [](const Candidate& x, const Candidate& y) { return x.q > y.q; };
     if (o_.order == CandidateOrder::Quality) {
       for (Candidate& k : candidates_)  // k.p: the point, new or existing
         k.q = k.v == new_id ? o_.new_point_weight * fq.at(k.p) : fq.at(k.p);
-      stable_sort_small(candidates_.begin(), candidates_.end(),
-                        [](const Candidate& x, const Candidate& y) { return x.q > y.q; });
+      if (try_candidates(fid, a, b, c, 0, better)) return true;
     } else {
       // The ideal point first (the paper's tentative tet), then by distance to it.
-      stable_sort_small(candidates_.begin(), candidates_.end(), [&](const Candidate& x, const Candidate& y) {
-        if ((x.v == new_id) != (y.v == new_id)) return x.v == new_id;
-        return x.d2 < y.d2;
-      });
+      auto nearer = [new_id](const Candidate& x, const Candidate& y) {
+        const bool xn = x.v == new_id, yn = y.v == new_id;
+        return (xn & !yn) | ((xn == yn) & (x.d2 < y.d2));
+      };
+      if (try_candidates(fid, a, b, c, 0, nearer)) return true;
     }
-    if (try_candidates(fid, a, b, c, 0)) return true;
     if (!(o_.fallback_keep > 0)) return false;
     // None fits: new points on the normal nearer the face, kept off the front by a smaller
     // distance (a dead end costs a repair, which costs far more than these tests).
@@ -584,16 +566,26 @@ class Aft {
     for (double t : {1.0, 0.7, 0.45}) propose(on_normal(t * h), std::max(rho_, o_.fallback_keep * h));
     for (std::size_t i = first; i < candidates_.size(); ++i)
       candidates_[i].q = fq.at(candidates_[i].p);
-    stable_sort_small(candidates_.begin() + first, candidates_.end(),
-                      [](const Candidate& x, const Candidate& y) { return x.q > y.q; });
-    return try_candidates(fid, a, b, c, first);
+    return try_candidates(fid, a, b, c, first, better);
   }
 
-  /// Tries candidates_[from..] in order; adds the first suitable tet.
+  /// Tries candidates_[from..] in the stable order of `before` (std::stable_sort's); adds the
+  /// first suitable tet. The order is made as the tries go, a selection at a time: each next
+  /// candidate is the first of the best among those left, rotated in front of them (the
+  /// others keep their order). A step tries 1.6 candidates of some 20 on cube_u_m26, and
+  /// sorting them all cost some 800 instructions and 17 mispredicted branches.
+  template <class Before>
   bool try_candidates(std::uint32_t fid, std::uint32_t a, std::uint32_t b, std::uint32_t c,
-                      std::size_t from) {
+                      std::size_t from, Before before) {
     const std::uint32_t new_id = static_cast<std::uint32_t>(points_.size());
     for (std::size_t i = from; i < candidates_.size(); ++i) {
+      std::size_t best = i;
+      for (std::size_t j = i + 1; j < candidates_.size(); ++j)
+        best = before(candidates_[j], candidates_[best]) ? j : best;
+      if (best != i)
+        std::rotate(candidates_.begin() + static_cast<std::ptrdiff_t>(i),
+                    candidates_.begin() + static_cast<std::ptrdiff_t>(best),
+                    candidates_.begin() + static_cast<std::ptrdiff_t>(best) + 1);
       const Candidate& k = candidates_[i];
       ++stats_.candidates;
       const Point3 pd = k.v == new_id ? k.p : points_[k.v];
