@@ -304,7 +304,7 @@ class Aft {
       if (advance(f)) {
         ++added_in_round;
       } else {
-        front_.face(f).visited = true;
+        front_.set_visited(f);
         ++stats_.visited;
       }
     }
@@ -397,10 +397,10 @@ class Aft {
 
   /// Adds a face to the front with its size h cached.
   void add_face(const std::array<std::uint32_t, 3>& v, int label, bool original) {
-    const std::uint32_t g = front_.add(v, label, original);
+    const std::uint32_t g = front_.add(v, label);
     aft::FaceRec& f = front_.face(g);
     f.h = size_at(f);
-    f.scale = shape_scale(f);
+    f.scale = shape_scale(f, original);
   }
 
   /// Whether ab is an edge of the input. The sorted edge list is made on the first call: most
@@ -418,7 +418,7 @@ class Aft {
 
   /// The face's threshold scale (AftOptions::shape_scale): below 1 only on input faces and on
   /// faces whose shortest edge is an input edge, whose shape caps the quality of their tets.
-  double shape_scale(const aft::FaceRec& f) {
+  double shape_scale(const aft::FaceRec& f, bool original) {
     if (!(o_.shape_scale > 0)) return 1;
     double l2[3], sum = 0;
     int shortest = 0;
@@ -431,7 +431,7 @@ class Aft {
     const double q_tri = 4 * std::sqrt(3.0) * aft::face_area(points_, f.v) / sum;
     const double s = o_.shape_scale * q_tri / AftOptions::kShapeReference;
     if (!(s < 1)) return 1;
-    if (!f.original && !is_input_edge(f.v[shortest], f.v[(shortest + 1) % 3])) return 1;
+    if (!original && !is_input_edge(f.v[shortest], f.v[(shortest + 1) % 3])) return 1;
     return std::max(s, 0.0);
   }
 
@@ -795,7 +795,7 @@ class Aft {
     front_.for_each_live([&](std::uint32_t g) {
       const aft::FaceRec& f = front_.face(g);
       left.insert(face_key(f.v));
-      r.leftover.triangles.push_back({{use(f.v[0]), use(f.v[1]), use(f.v[2])}, f.label});
+      r.leftover.triangles.push_back({{use(f.v[0]), use(f.v[1]), use(f.v[2])}, front_.label(g)});
     });
     // The input faces the tets took are the mesh's boundary, with their labels.
     for (const auto& [key, label] : input_boundary_)

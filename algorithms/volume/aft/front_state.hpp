@@ -29,21 +29,19 @@ inline Point3 face_centre(const std::vector<Point3>& points, const std::array<st
   return {(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3, (a.z + b.z + c.z) / 3};
 }
 
-struct FaceRec {
-  // 40 bytes, what the scans of the faces around a vertex and the heap read. The face's area,
-  // centre and radius are computed from its vertices where needed (face_geometry), not kept:
-  // half of the 80 bytes they took (on cube_u_m107, whose front starts at 132,060 faces, 5 MB).
+struct alignas(32) FaceRec {
+  // 32 bytes, two to a cache line (at 40 two records in five straddled lines): what the scans
+  // of the faces around a vertex and the heap read. The face's area, centre and radius are
+  // computed from its vertices where needed (face_geometry), not kept; its label is in
+  // FrontState's own array, and whether it is alive or visited in its state bytes.
   std::array<std::uint32_t, 3> v;
-  int label;
+  std::uint32_t generation = 0;  ///< bumped when the slot is reused (stale heap entries)
   double h = 0;  ///< the size field at the face (set by the method)
   /// The face's quality thresholds are the round's times this (set by the method): below 1 on
   /// faces whose own shape caps the quality of every tet on them (needles of the input).
   double scale = 1;
-  bool alive = true;
-  bool original = false;  ///< an input face: when it leaves the front it is mesh boundary
-  bool visited = false;
-  std::uint32_t generation = 0;  ///< bumped when the slot is reused (stale heap entries)
 };
+static_assert(sizeof(FaceRec) == 32);
 
 /// A face's area, centre (the vertices' mean) and radius (the largest distance from it to a
 /// vertex), always by the same arithmetic, so the same bits wherever they are computed.
@@ -84,18 +82,17 @@ class FrontState {
   /// Room for the input: its points and faces (the front then grows with few reallocations).
   void reserve(std::size_t points, std::size_t faces) {
     faces_.reserve(faces);
-    live_.reserve(faces);
+    labels_.reserve(faces);
+    state_.reserve(faces);
     vertex_faces_.reserve(points + points / 2);
     vertex_faces_.resize(points);
     heap_.reserve(faces);
   }
 
-  std::uint32_t add(std::array<std::uint32_t, 3> v, int label, bool original) {
+  std::uint32_t add(std::array<std::uint32_t, 3> v, int label) {
     std::uint32_t id = static_cast<std::uint32_t>(faces_.size());
     FaceRec f;
     f.v = v;
-    f.label = label;
-    f.original = original;
     const FaceGeometry geo = face_geometry(points_, v);
     // Dead slots are reused (most recently freed first), so the records of the live front stay
     // few and near each other in memory.
@@ -104,10 +101,12 @@ class FrontState {
       free_.pop_back();
       f.generation = faces_[id].generation + 1;
       faces_[id] = f;
-      live_[id] = 1;
+      labels_[id] = label;
+      state_[id] = kAlive;
     } else {
       faces_.push_back(f);
-      live_.push_back(1);
+      labels_.push_back(label);
+      state_.push_back(kAlive);
     }
     octree_.insert(id, geo.centre, geo.radius, v);
     for (std::uint32_t x : v) {
@@ -120,8 +119,7 @@ class FrontState {
 
   void remove(std::uint32_t id) {
     FaceRec& f = faces_[id];
-    f.alive = false;
-    live_[id] = 0;
+    state_[id] = 0;
     octree_.remove(id);
     for (std::uint32_t x : f.v) vertex_faces_.erase(x, id);
     free_.push_back(id);
@@ -152,8 +150,7 @@ class FrontState {
     while (!heap_.empty()) {
       const HeapItem top = heap_.top();
       heap_.pop();
-      const FaceRec& f = faces_[top.id];
-      if (f.alive && f.generation == top.generation && !f.visited) return top.id;
+      if (state_[top.id] == kAlive && faces_[top.id].generation == top.generation) return top.id;
     }
     return kNone;
   }
@@ -161,11 +158,14 @@ class FrontState {
   void new_round() {
     heap_.clear();
     for_each_live([&](std::uint32_t id) {
-      faces_[id].visited = false;
+      state_[id] = kAlive;
       heap_.push({key(face_geometry(points_, faces_[id].v)), id, faces_[id].generation});
     });
   }
 
+  int label(std::uint32_t id) const { return labels_[id]; }
+  /// Marks a live face as tried without success in this round (new_round() clears the marks).
+  void set_visited(std::uint32_t id) { state_[id] = kAlive | kVisited; }
   FaceRec& face(std::uint32_t id) { return faces_[id]; }
   const FaceRec& face(std::uint32_t id) const { return faces_[id]; }
   std::size_t alive() const { return alive_; }
@@ -174,8 +174,8 @@ class FrontState {
   /// records: the slots are the largest the front has been, the live faces at a repair a few.
   template <class Visit>
   void for_each_live(Visit&& visit) const {
-    for (std::uint32_t id = 0; id < live_.size(); ++id)
-      if (live_[id]) visit(id);
+    for (std::uint32_t id = 0; id < state_.size(); ++id)
+      if (state_[id] & kAlive) visit(id);
   }
   std::span<const std::uint32_t> faces_at(std::uint32_t v) const { return vertex_faces_.at(v); }
   bool on_front(std::uint32_t v) const { return !vertex_faces_.empty(v); }
@@ -264,7 +264,9 @@ class FrontState {
   };
   std::vector<Point3>& points_;
   std::vector<FaceRec> faces_;
-  std::vector<std::uint8_t> live_;  ///< faces_[id].alive, packed for the scans
+  static constexpr std::uint8_t kAlive = 1, kVisited = 2;
+  std::vector<int> labels_;
+  std::vector<std::uint8_t> state_;  ///< kAlive, kVisited: a byte per slot, for the scans
   std::vector<std::uint32_t> free_;  ///< dead face slots
   VertexFaces vertex_faces_;
   QuadHeap heap_;
