@@ -3,7 +3,6 @@
 #include "tetfront/volume/aft.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -101,7 +100,7 @@ class Aft {
     for (int cycle = 0; cycle < o_.repairs && front_.alive() > 0 && !stats_.over_budget; ++cycle) {
       ++stats_.repairs;
       remove_tets_around_front(layers);
-      const std::uint64_t opened = front_fingerprint();
+      const std::uint64_t opened = front_.fingerprint();
       const bool relaxed = cycle >= o_.strict_repairs;
       if (relaxed) floor_ = o_.min_quality;
       close_by_stars();
@@ -109,7 +108,7 @@ class Aft {
         advance_front();
         close_by_stars();
       }
-      const std::uint64_t left = front_fingerprint();
+      const std::uint64_t left = front_.fingerprint();
       const bool repeat = relaxed && cycle > o_.strict_repairs && opened == last_opened && left == last_left;
       last_opened = opened, last_left = left;
       if (front_.alive() < best) {
@@ -123,33 +122,6 @@ class Aft {
     }
     stats_.t_total = std::chrono::duration<double>(Clock::now() - t0).count();
     return result();
-  }
-
-  /// A hash of the live front by its faces' coordinates, independent of vertex and face ids
-  /// (a repair gives new points new ids) and of the order of the faces (summed).
-  std::uint64_t front_fingerprint() const {
-    auto mix = [](std::uint64_t x) {  // splitmix64's finaliser
-      x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-      x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-      return x ^ (x >> 31);
-    };
-    auto less = [](const Point3& p, const Point3& q) {
-      return p.x != q.x ? p.x < q.x : p.y != q.y ? p.y < q.y : p.z < q.z;
-    };
-    std::uint64_t sum = 0;
-    front_.for_each_live([&](std::uint32_t g) {
-      const auto& v = front_.face(g).v;
-      int first = 0;  // the rotation that starts at the smallest point keeps the orientation
-      for (int i = 1; i < 3; ++i)
-        if (less(points_[v[i]], points_[v[first]])) first = i;
-      std::uint64_t h = 0x9e3779b97f4a7c15ull;
-      for (int k = 0; k < 3; ++k) {
-        const Point3& p = points_[v[(first + k) % 3]];
-        for (double c : {p.x, p.y, p.z}) h = mix(h ^ std::bit_cast<std::uint64_t>(c));
-      }
-      sum += h;
-    });
-    return sum;
   }
 
   /// The live front's connected pieces (faces sharing a vertex), each in face order.

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -177,6 +178,33 @@ class FrontState {
     for (std::uint32_t id = 0; id < state_.size(); ++id)
       if (state_[id] & kAlive) visit(id);
   }
+  /// A hash of the live front by its faces' coordinates, independent of vertex and face ids
+  /// (a repair gives new points new ids) and of the order of the faces (summed).
+  std::uint64_t fingerprint() const {
+    auto mix = [](std::uint64_t x) {  // splitmix64's finaliser
+      x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+      x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+      return x ^ (x >> 31);
+    };
+    auto less = [](const Point3& p, const Point3& q) {
+      return p.x != q.x ? p.x < q.x : p.y != q.y ? p.y < q.y : p.z < q.z;
+    };
+    std::uint64_t sum = 0;
+    for_each_live([&](std::uint32_t g) {
+      const auto& v = faces_[g].v;
+      int first = 0;  // the rotation that starts at the smallest point keeps the orientation
+      for (int i = 1; i < 3; ++i)
+        if (less(points_[v[i]], points_[v[first]])) first = i;
+      std::uint64_t h = 0x9e3779b97f4a7c15ull;
+      for (int k = 0; k < 3; ++k) {
+        const Point3& p = points_[v[(first + k) % 3]];
+        for (double c : {p.x, p.y, p.z}) h = mix(h ^ std::bit_cast<std::uint64_t>(c));
+      }
+      sum += h;
+    });
+    return sum;
+  }
+
   std::span<const std::uint32_t> faces_at(std::uint32_t v) const { return vertex_faces_.at(v); }
   bool on_front(std::uint32_t v) const { return !vertex_faces_.empty(v); }
   const FaceOctree& octree() const { return octree_; }
