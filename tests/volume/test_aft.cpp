@@ -96,6 +96,30 @@ TEST(Aft, RepairsStopAtARepeatedCycle) {
   EXPECT_LT(x.r.stats.at("repairs"), o.repairs);
 }
 
+// A repair cycle whose front grows past max_repair_growth times the cavity it opened (plus the
+// slack) is a cascade: the method ends there, over budget, with a certified partial mesh. On
+// box(8), k = 1.2, at growth 1 and no slack the third cycle's front outgrows its cavity; at the
+// defaults no cycle comes near the limit and the box is closed in 6 cycles.
+TEST(Aft, ARepairCycleThatCascadesEndsTheMethod) {
+  const TriangleSoup box = make_box(8);
+  AftOptions o;
+  o.size.k = 1.2;
+  AftOptions tight = o;
+  tight.max_repair_growth = 1;
+  tight.repair_growth_slack = 0;
+  const Outcome x = mesh(box, o), y = mesh(box, tight);
+  report("box(8)", box, x);
+  report("box(8), repair growth 1", box, y);
+  EXPECT_EQ(x.r.leftover.triangles.size(), 0u);
+  EXPECT_EQ(x.r.stats.at("repair_cascade"), 0);
+  EXPECT_EQ(x.r.stats.at("over_budget"), 0);
+  EXPECT_TRUE(y.c.valid) << first_problem(y.c);
+  EXPECT_EQ(y.r.stats.at("repair_cascade"), 1);
+  EXPECT_EQ(y.r.stats.at("over_budget"), 1);
+  EXPECT_GT(y.r.leftover.triangles.size(), 0u);
+  EXPECT_LT(y.r.stats.at("repairs"), x.r.stats.at("repairs"));
+}
+
 TEST_P(AftPolicies, PlainMethodLeavesACertifiedPartialMesh) {
   // The paper's method alone (no stars, no repairs) stops where it is stuck; what it leaves
   // is still exactly the rest of the volume.

@@ -96,6 +96,8 @@ AftOptions aft_options(const Params& p) {
   o.max_tests_per_step = non_negative(p, "max_tests_per_step", o.max_tests_per_step);
   o.rate_after_tests = non_negative(p, "rate_after_tests", o.rate_after_tests);
   o.max_front_per_face = non_negative(p, "max_front_per_face", o.max_front_per_face);
+  o.max_repair_growth = non_negative(p, "max_repair_growth", o.max_repair_growth);
+  o.repair_growth_slack = non_negative(p, "repair_growth_slack", o.repair_growth_slack);
   o.profile = p.get_bool("profile", false);
   return o;
 }

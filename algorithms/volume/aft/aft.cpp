@@ -100,6 +100,10 @@ class Aft {
     for (int cycle = 0; cycle < o_.repairs && front_.alive() > 0 && !stats_.over_budget; ++cycle) {
       ++stats_.repairs;
       remove_tets_around_front(layers);
+      // A cycle whose front grows far past the cavity it opened is a cascade of ever smaller
+      // tets (see AftOptions::max_repair_growth): the budget ends it.
+      if (o_.max_repair_growth > 0)
+        cycle_front_budget_ = static_cast<std::size_t>(o_.max_repair_growth * double(front_.alive()) + o_.repair_growth_slack);
       const std::uint64_t opened = front_.fingerprint();
       const bool relaxed = cycle >= o_.strict_repairs;
       if (relaxed) floor_ = o_.min_quality;
@@ -271,6 +275,7 @@ class Aft {
       ++stats_.steps;
       if (budget_ > 0 && over_budget()) {
         stats_.over_budget = true;
+        stats_.repair_cascade = cycle_front_budget_ > 0 && front_.alive() > cycle_front_budget_;
         break;
       }
       if (advance(f)) {
@@ -290,7 +295,8 @@ class Aft {
     if (o_.max_tests_per_step > 0 && tests > o_.rate_after_tests &&
         tests > o_.max_tests_per_step * static_cast<double>(stats_.steps))
       return true;
-    return front_budget_ > 0 && front_.alive() > front_budget_;
+    return (front_budget_ > 0 && front_.alive() > front_budget_) ||
+           (cycle_front_budget_ > 0 && front_.alive() > cycle_front_budget_);
   }
 
   /// Takes out every tet with a vertex within `layers` tet layers of the front; with layers = 0
@@ -803,6 +809,7 @@ class Aft {
   std::size_t budget_ = 0;       ///< tets at most (0: no budget)
   std::size_t test_budget_ = 0;  ///< conflict tests at most (with budget_)
   std::size_t front_budget_ = 0;  ///< front faces at most (0: no such limit)
+  std::size_t cycle_front_budget_ = 0;  ///< front faces at most in this repair cycle (0: none)
   std::size_t input_points_ = 0;
   std::vector<char> tets_alive_;
   std::vector<std::uint32_t> seen_;  ///< per vertex, the step that last looked at it as a candidate

@@ -10,6 +10,7 @@ void report(const Stats& st, std::size_t tets, std::size_t max_front, std::size_
   out["repairs"] = double(st.repairs);
   out["tets_removed"] = double(st.tets_removed);
   out["over_budget"] = st.over_budget ? 1 : 0;
+  out["repair_cascade"] = st.repair_cascade ? 1 : 0;
   out["stars"] = double(st.stars);
   out["leftover_before_repairs"] = double(st.left_by_advance);
   out["max_front"] = double(max_front);

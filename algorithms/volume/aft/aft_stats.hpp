@@ -15,6 +15,7 @@ struct Stats {
               rejected_inverted_face = 0, rejected_front_dihedral = 0, visited = 0;
   std::size_t near_faces = 0, conflict_tests = 0, repairs = 0, tets_removed = 0, stars = 0;
   bool over_budget = false;
+  bool repair_cascade = false;  ///< over budget by AftOptions::max_repair_growth
   std::size_t left_by_advance = 0;  ///< the front the first advancing stage left (the paper's)
   double t_octree = 0, t_intersection = 0, t_update = 0, t_total = 0;
 };

@@ -216,12 +216,12 @@ void grow_cavity(const TetMesh& mesh, const Front& leftover, int layers, std::ve
   });
 }
 
-}  // namespace
-
-VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& aft,
-                               const DelaunayMeshOptions& delaunay) {
-  const auto t0 = std::chrono::steady_clock::now();
-  VolumeResult r = mesh_aft(surface, aft);
+/// The Delaunay fallback on what the AFT left (r), merged with the AFT's tets; throws when no
+/// attempt keeps the surface (or, with split_surface, refines it). `whole`: whether the whole
+/// domain (the Delaunay method alone) is among the attempts, or the only one.
+enum class Whole { Also, Only, Not };
+VolumeResult fall_back(const TriangleSoup& surface, VolumeResult r, const DelaunayMeshOptions& delaunay,
+                       std::chrono::steady_clock::time_point t0, Whole whole_attempt) {
   r.stats["delaunay_tets"] = 0;
   r.stats["delaunay_layers"] = 0;
   if (r.leftover.triangles.empty()) return r;
@@ -245,9 +245,13 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
   const bool whole_first = delaunay.whole_first_over_budget && r.stats.count("over_budget") &&
                            r.stats.at("over_budget") > 0;
   std::vector<int> attempts;
-  if (whole_first) attempts.push_back(kWhole);
-  for (int l = delaunay.min_layers; l <= delaunay.max_layers; ++l) attempts.push_back(l);
-  if (!whole_first) attempts.push_back(kWhole);
+  if (whole_attempt == Whole::Only) {
+    attempts.push_back(kWhole);
+  } else {
+    if (whole_first && whole_attempt == Whole::Also) attempts.push_back(kWhole);
+    for (int l = delaunay.min_layers; l <= delaunay.max_layers; ++l) attempts.push_back(l);
+    if (!whole_first && whole_attempt == Whole::Also) attempts.push_back(kWhole);
+  }
   bool tried_whole = false;
   for (const int layers : attempts) {
     if (tried_whole && !whole_first) break;  // the last try was made
@@ -256,7 +260,7 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
     TriangleSoup cavity;
     grow_cavity(r.mesh, r.leftover, layers, keep, cavity);
     const bool whole = std::find(keep.begin(), keep.end(), true) == keep.end();
-    if (whole && tried_whole) continue;  // the same attempt again
+    if (whole && (tried_whole || whole_attempt == Whole::Not)) continue;  // made already
     tried_whole = tried_whole || whole;
     // The whole domain is the input itself, as given (the Delaunay method depends on the order
     // of points and faces: so the pipeline fails only where `--mesher delaunay` fails too).
@@ -347,6 +351,31 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
                            std::to_string(r.leftover.triangles.size()) +
                            " leftover faces with their surface kept (" + why + ")" +
                            (delaunay.split_surface ? "" : "; split_surface = true (--split-surface) keeps the Steiner points on it instead"));
+}
+
+}  // namespace
+
+VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& aft,
+                               const DelaunayMeshOptions& delaunay) {
+  const auto t0 = std::chrono::steady_clock::now();
+  VolumeResult r = mesh_aft(surface, aft);
+  const bool cascade = r.stats.count("repair_cascade") && r.stats.at("repair_cascade") > 0;
+  if (!cascade) return fall_back(surface, std::move(r), delaunay, t0, Whole::Also);
+  // The AFT stopped a repair cycle's cascade (AftOptions::max_repair_growth), which would have
+  // gone on to the work budget, where the fallback meshes the whole domain first: the same
+  // attempt, made sooner. Where it fails, the AFT runs again without that limit and the
+  // fallback takes what it leaves (on the corpus only mpi.off: the Delaunay method fails on it
+  // alone, and on the 116 faces the strict cycles leave, but meshes the front of its cascade).
+  // The whole domain is not tried again: the same input, the same failure.
+  try {
+    return fall_back(surface, std::move(r), delaunay, t0, Whole::Only);
+  } catch (const std::runtime_error&) {
+  }
+  AftOptions again = aft;
+  again.max_repair_growth = 0;
+  VolumeResult out = fall_back(surface, mesh_aft(surface, again), delaunay, t0, Whole::Not);
+  out.stats["aft_runs"] = 2;
+  return out;
 }
 
 }  // namespace tetfront

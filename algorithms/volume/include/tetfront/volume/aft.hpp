@@ -109,6 +109,16 @@ struct AftOptions {
   ///   it is off. A size function may ask for a finer mesh than the surface, so the test is for
   ///   the coarsening size only.
   double max_front_per_face = 0;
+  /// - a cascade in a repair cycle: a front of more than max_repair_growth times the faces of
+  ///   the cavity the cycle opened, plus repair_growth_slack faces (max_repair_growth 0: off).
+  ///   On the corpus (86 models) a cycle's front grew to at most 3.0 times its cavity
+  ///   (armadillo, 114 -> 344 faces) where the AFT went on to close or to stop within the
+  ///   budget; in the relaxed cycles that cascaded it grew 17-408 times (TR12J_OCC, dino,
+  ///   femur, mpi, hand) and ran on to the budget, for up to 10 s of work that the fallback then
+  ///   discards (it meshes the whole domain). aft+delaunay runs the AFT again without this
+  ///   limit where that whole-domain attempt fails (mpi.off: see mesh_aft_delaunay).
+  double max_repair_growth = 4;
+  double repair_growth_slack = 1000;
   /// Coarsening: a face's h is at least this fraction of the mean h of the front faces that
   /// share a vertex with it (0: the face's own h only).
   double size_smoothing = 1.0;
