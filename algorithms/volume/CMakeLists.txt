@@ -41,7 +41,7 @@ target_compile_definitions(tetfront_volume PRIVATE
 add_dependencies(tetfront_volume tetfront_peers)
 
 # The advancing front technique.
-target_sources(tetfront_volume PRIVATE aft/aft.cpp aft/aft_stats.cpp aft/background_size.cpp)
+target_sources(tetfront_volume PRIVATE aft/aft.cpp aft/aft_stats.cpp aft/background_size.cpp aft/stars.cpp)
 target_link_libraries(tetfront_volume PUBLIC tetfront_spatial)
 
 # The Delaunay tetrahedralization (Bowyer-Watson on the exact kernel) and CGAL's, the reference;

@@ -7,11 +7,11 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
-#include <unordered_map>
 #include <unordered_set>
 
 #include "aft_stats.hpp"
 #include "front_state.hpp"
+#include "stars.hpp"
 #include "tetfront/mesh/face_map.hpp"
 #include "tetfront/kernel/measures.hpp"
 #include "tetfront/kernel/stats.hpp"
@@ -128,99 +128,22 @@ class Aft {
     return result();
   }
 
-  /// The live front's connected pieces (faces sharing a vertex), each in face order.
-  std::vector<std::vector<std::uint32_t>> front_components() {
-    std::vector<std::uint32_t> parent(points_.size());
-    for (std::uint32_t i = 0; i < parent.size(); ++i) parent[i] = i;
-    auto root = [&](std::uint32_t x) {
-      while (parent[x] != x) x = parent[x] = parent[parent[x]];
-      return x;
-    };
-    std::vector<std::uint32_t> live;
-    front_.for_each_live([&](std::uint32_t g) {
-      const aft::FaceRec& f = front_.face(g);
-      live.push_back(g);
-      parent[root(f.v[1])] = root(f.v[0]);
-      parent[root(f.v[2])] = root(f.v[0]);
-    });
-    std::unordered_map<std::uint32_t, std::size_t> index;
-    std::vector<std::vector<std::uint32_t>> out;
-    for (std::uint32_t g : live) {
-      const auto [it, fresh] = index.try_emplace(root(front_.face(g).v[0]), out.size());
-      if (fresh) out.emplace_back();
-      out[it->second].push_back(g);
-    }
-    return out;
-  }
-
   /// Closes every small piece of the front that is star-shaped from one point: one of its
-  /// vertices or a new point placed to maximise the worst tet's quality.
+  /// vertices or a new point placed to maximise the worst tet's quality (stars.hpp).
   void close_by_stars() {
     if (o_.star_faces <= 0) return;
-    for (const auto& comp : front_components())
+    for (const auto& comp : aft::front_components(front_, points_.size()))
       if (static_cast<int>(comp.size()) <= o_.star_faces && close_by_star(comp)) ++stats_.stars;
   }
 
   bool close_by_star(const std::vector<std::uint32_t>& comp) {
+    const auto star = aft::star_apex(front_, points_, comp, floor_, rho_, o_.new_point_weight);
+    if (!star) return false;
+    const std::uint32_t apex = star->apex;
+    const Point3 pd = star->p;
+    const bool use_new = star->is_new;
     std::vector<std::array<std::uint32_t, 3>> faces;
-    std::vector<double> scales;
-    std::vector<std::uint32_t> verts;
-    for (std::uint32_t g : comp) {
-      faces.push_back(front_.face(g).v);
-      scales.push_back(front_.face(g).scale);
-      for (std::uint32_t v : faces.back()) verts.push_back(v);
-    }
-    std::sort(verts.begin(), verts.end());
-    verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
-    // The worst quality of the cones from x over the faces not on `apex`, each relative to
-    // its face's threshold scale.
-    auto worst = [&](const Point3& x, std::uint32_t apex) {
-      double w = INFINITY;
-      for (std::size_t i = 0; i < faces.size(); ++i) {
-        const auto& f = faces[i];
-        if (f[0] == apex || f[1] == apex || f[2] == apex) continue;
-        w = std::min(w, quality(points_[f[0]], points_[f[2]], points_[f[1]], x) / scales[i]);
-      }
-      return w;
-    };
-    std::uint32_t best_apex = FrontState::kNone;
-    double best = -INFINITY;
-    for (std::uint32_t v : verts) {
-      const double w = worst(points_[v], v);
-      if (w > best) best = w, best_apex = v;
-    }
-    // A new point: pattern search from the centroid of the piece's vertices.
-    Point3 x{0, 0, 0};
-    for (std::uint32_t v : verts) x = {x.x + points_[v].x, x.y + points_[v].y, x.z + points_[v].z};
-    x = {x.x / verts.size(), x.y / verts.size(), x.z / verts.size()};
-    double step = 0;
-    for (std::uint32_t v : verts) step = std::max(step, std::sqrt(dist2(x, points_[v])));
-    step *= 0.25;
-    double wx = worst(x, FrontState::kNone);
-    for (int it = 0; it < 200 && step > 1e-4 * rho_; ++it) {
-      Point3 next = x;
-      double wn = wx;
-      for (int axis = 0; axis < 3; ++axis)
-        for (double sgn : {-1.0, 1.0}) {
-          Point3 y = x;
-          (axis == 0 ? y.x : axis == 1 ? y.y : y.z) += sgn * step;
-          const double wy = worst(y, FrontState::kNone);
-          if (wy > wn) wn = wy, next = y;
-        }
-      if (wn > wx) x = next, wx = wn;
-      else step *= 0.5;
-    }
-    // Prefer an existing vertex unless the new point is clearly better.
-    const bool use_new = wx * o_.new_point_weight > best;
-    const double q = use_new ? wx : best;
-    if (!(q >= floor_)) return false;
-    const std::uint32_t apex = use_new ? static_cast<std::uint32_t>(points_.size()) : best_apex;
-    const Point3 pd = use_new ? x : points_[best_apex];
-    // The finiteness rule at half the distance: a star closes its piece with one point, and
-    // pieces like the Schoenhardt prism have their only good points nearer than rho.
-    if (use_new)
-      for (std::uint32_t v : verts)
-        if (4 * dist2(pd, points_[v]) < rho_ * rho_) return false;
+    for (std::uint32_t g : comp) faces.push_back(front_.face(g).v);
     // Exact checks: every cone positively oriented and in conflict with no front face.
     for (std::size_t i = 0; i < faces.size(); ++i) {
       const auto& f = faces[i];

@@ -1,0 +1,104 @@
+#include "stars.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <unordered_map>
+
+#include "tetfront/kernel/measures.hpp"
+
+namespace tetfront::aft {
+namespace {
+double dist2(const Point3& a, const Point3& b) {
+  const double x = a.x - b.x, y = a.y - b.y, z = a.z - b.z;
+  return x * x + y * y + z * z;
+}
+}  // namespace
+
+std::vector<std::vector<std::uint32_t>> front_components(const FrontState& front, std::size_t points) {
+  std::vector<std::uint32_t> parent(points);
+  for (std::uint32_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  auto root = [&](std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  std::vector<std::uint32_t> live;
+  front.for_each_live([&](std::uint32_t g) {
+    const FaceRec& f = front.face(g);
+    live.push_back(g);
+    parent[root(f.v[1])] = root(f.v[0]);
+    parent[root(f.v[2])] = root(f.v[0]);
+  });
+  std::unordered_map<std::uint32_t, std::size_t> index;
+  std::vector<std::vector<std::uint32_t>> out;
+  for (std::uint32_t g : live) {
+    const auto [it, fresh] = index.try_emplace(root(front.face(g).v[0]), out.size());
+    if (fresh) out.emplace_back();
+    out[it->second].push_back(g);
+  }
+  return out;
+}
+
+std::optional<StarApex> star_apex(const FrontState& front, const std::vector<Point3>& points,
+                                  const std::vector<std::uint32_t>& comp, double floor, double rho,
+                                  double new_point_weight) {
+  std::vector<std::array<std::uint32_t, 3>> faces;
+  std::vector<double> scales;
+  std::vector<std::uint32_t> verts;
+  for (std::uint32_t g : comp) {
+    faces.push_back(front.face(g).v);
+    scales.push_back(front.face(g).scale);
+    for (std::uint32_t v : faces.back()) verts.push_back(v);
+  }
+  std::sort(verts.begin(), verts.end());
+  verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+  // The worst quality of the cones from x over the faces not on `apex`, each relative to its
+  // face's threshold scale.
+  auto worst = [&](const Point3& x, std::uint32_t apex) {
+    double w = INFINITY;
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+      const auto& f = faces[i];
+      if (f[0] == apex || f[1] == apex || f[2] == apex) continue;
+      w = std::min(w, quality(points[f[0]], points[f[2]], points[f[1]], x) / scales[i]);
+    }
+    return w;
+  };
+  std::uint32_t best_apex = FrontState::kNone;
+  double best = -INFINITY;
+  for (std::uint32_t v : verts) {
+    const double w = worst(points[v], v);
+    if (w > best) best = w, best_apex = v;
+  }
+  // A new point: pattern search from the centroid of the piece's vertices.
+  Point3 x{0, 0, 0};
+  for (std::uint32_t v : verts) x = {x.x + points[v].x, x.y + points[v].y, x.z + points[v].z};
+  x = {x.x / verts.size(), x.y / verts.size(), x.z / verts.size()};
+  double step = 0;
+  for (std::uint32_t v : verts) step = std::max(step, std::sqrt(dist2(x, points[v])));
+  step *= 0.25;
+  double wx = worst(x, FrontState::kNone);
+  for (int it = 0; it < 200 && step > 1e-4 * rho; ++it) {
+    Point3 next = x;
+    double wn = wx;
+    for (int axis = 0; axis < 3; ++axis)
+      for (double sgn : {-1.0, 1.0}) {
+        Point3 y = x;
+        (axis == 0 ? y.x : axis == 1 ? y.y : y.z) += sgn * step;
+        const double wy = worst(y, FrontState::kNone);
+        if (wy > wn) wn = wy, next = y;
+      }
+    if (wn > wx) x = next, wx = wn;
+    else step *= 0.5;
+  }
+  // Prefer an existing vertex unless the new point is clearly better.
+  const bool use_new = wx * new_point_weight > best;
+  const double q = use_new ? wx : best;
+  if (!(q >= floor)) return std::nullopt;
+  if (use_new)
+    for (std::uint32_t v : verts)
+      if (4 * dist2(x, points[v]) < rho * rho) return std::nullopt;
+  if (use_new) return StarApex{static_cast<std::uint32_t>(points.size()), x, true};
+  return StarApex{best_apex, points[best_apex], false};
+}
+
+}  // namespace tetfront::aft
