@@ -19,6 +19,7 @@
 namespace tetfront {
 namespace {
 
+using aft::dist2;
 using aft::FrontState;
 using Clock = std::chrono::steady_clock;
 
@@ -29,10 +30,6 @@ V3 sub(const Point3& a, const Point3& b) { return {a.x - b.x, a.y - b.y, a.z - b
 double dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 V3 cross(const V3& a, const V3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-double dist2(const Point3& a, const Point3& b) {
-  const V3 d = sub(a, b);
-  return dot(d, d);
 }
 
 /// The circumscribing ball about the vertex centroid (centre and squared radius) of a tet.

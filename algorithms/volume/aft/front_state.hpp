@@ -15,6 +15,12 @@
 
 namespace tetfront::aft {
 
+/// The squared distance of two points.
+inline double dist2(const Point3& a, const Point3& b) {
+  const double x = a.x - b.x, y = a.y - b.y, z = a.z - b.z;
+  return x * x + y * y + z * z;
+}
+
 /// Half the length of the cross product of a face's edges.
 inline double face_area(const std::vector<Point3>& points, const std::array<std::uint32_t, 3>& v) {
   const Point3 &a = points[v[0]], &b = points[v[1]], &c = points[v[2]];

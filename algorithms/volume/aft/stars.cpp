@@ -8,12 +8,6 @@
 #include "tetfront/kernel/measures.hpp"
 
 namespace tetfront::aft {
-namespace {
-double dist2(const Point3& a, const Point3& b) {
-  const double x = a.x - b.x, y = a.y - b.y, z = a.z - b.z;
-  return x * x + y * y + z * z;
-}
-}  // namespace
 
 std::vector<std::vector<std::uint32_t>> front_components(const FrontState& front, std::size_t points) {
   std::vector<std::uint32_t> parent(points);
