@@ -195,7 +195,7 @@ class Aft {
       ++stats_.steps;
       if (budget_ > 0 && over_budget()) {
         stats_.over_budget = true;
-        stats_.repair_cascade = cycle_front_budget_ > 0 && front_.alive() > cycle_front_budget_;
+        stats_.repair_cascade = cascading();
         break;
       }
       if (advance(f)) {
@@ -215,9 +215,10 @@ class Aft {
     if (o_.max_tests_per_step > 0 && tests > o_.rate_after_tests &&
         tests > o_.max_tests_per_step * static_cast<double>(stats_.steps))
       return true;
-    return (front_budget_ > 0 && front_.alive() > front_budget_) ||
-           (cycle_front_budget_ > 0 && front_.alive() > cycle_front_budget_);
+    return (front_budget_ > 0 && front_.alive() > front_budget_) || cascading();
   }
+  /// This repair cycle's front is past its budget (AftOptions::max_repair_growth).
+  bool cascading() const { return cycle_front_budget_ > 0 && front_.alive() > cycle_front_budget_; }
 
   /// Takes out every tet with a vertex within `layers` tet layers of the front; with layers = 0
   /// only the tets on the other side of the front's faces.

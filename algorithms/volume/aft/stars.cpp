@@ -88,11 +88,10 @@ std::optional<StarApex> star_apex(const FrontState& front, const std::vector<Poi
   const bool use_new = wx * new_point_weight > best;
   const double q = use_new ? wx : best;
   if (!(q >= floor)) return std::nullopt;
-  if (use_new)
-    for (std::uint32_t v : verts)
-      if (4 * dist2(x, points[v]) < rho * rho) return std::nullopt;
-  if (use_new) return StarApex{static_cast<std::uint32_t>(points.size()), x, true};
-  return StarApex{best_apex, points[best_apex], false};
+  if (!use_new) return StarApex{best_apex, points[best_apex], false};
+  for (std::uint32_t v : verts)
+    if (4 * dist2(x, points[v]) < rho * rho) return std::nullopt;
+  return StarApex{static_cast<std::uint32_t>(points.size()), x, true};
 }
 
 }  // namespace tetfront::aft
