@@ -262,6 +262,19 @@ TEST(AftDelaunay, RandomFanPrismsAreClosedByTheAdvancingFront) {
   }
 }
 
+// A prism over 128 random points on a circle: the AFT leaves its needle fans, and recovery
+// needs more Steiner points on the fans' edges than the cap of 20 per surface vertex + 1000
+// that refused all six seeds 1-6 (now all meshed, 6,644-10,400 points, in 4-7 s each; this
+// one needs the fewest).
+TEST(AftDelaunay, NeedleFanPrismsOf128PointsAreMeshed) {
+  const TriangleSoup s = test::random_fan_prism(128, 0.5, 6);
+  const VolumeResult r = mesh_aft_delaunay(s, AftOptions{});
+  expect_certified(s, r, "random prism n 128 seed 6");
+  EXPECT_GT(r.stats.at("delaunay_steiner_on_edges"), 20 * 256 + 1000);
+  EXPECT_LE(r.stats.at("delaunay_steiner_on_edges"), double(default_steiner_cap(256)));
+  EXPECT_GT(quality_report(r.mesh).q_min, 1e-5);
+}
+
 // A prism with needle fans in its caps (tests/data/io/good/needle_prism.off) that keeps Steiner
 // points on its surface in every attempt: refused, or with split_surface a valid mesh whose
 // boundary refines the surface.

@@ -56,7 +56,7 @@ class Recovery {
         throw std::invalid_argument("Delaunay method: surface vertices " +
                                     std::to_string(dt_.input_vertex()[i]) + " and " +
                                     std::to_string(i) + " have the same coordinates");
-    max_steiner_ = o.max_steiner ? o.max_steiner : 20 * pts.size() + 1000;
+    max_steiner_ = o.max_steiner ? o.max_steiner : default_steiner_cap(pts.size());
     max_rounds_ = o.max_rounds;
     kind_.assign(pts.size(), Kind::Input);
     owner_.assign(pts.size(), kNone);

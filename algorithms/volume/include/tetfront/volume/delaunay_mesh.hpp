@@ -25,6 +25,7 @@
 // The mesh is never returned invalid: the caller certifies it (certificate.hpp).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 
 #include "tetfront/volume/aft.hpp"
@@ -33,7 +34,7 @@
 namespace tetfront {
 
 struct DelaunayMeshOptions {
-  std::size_t max_steiner = 0;  ///< cap on recovery's Steiner points (0: 20 N_V + 1000)
+  std::size_t max_steiner = 0;  ///< cap on recovery's Steiner points (0: default_steiner_cap(N_V))
   int max_rounds = 1000;        ///< cap on recovery rounds (mpi.off needs 790, in 3 s)
   /// Delaunay refinement after recovery: circumcentres of inside tets with q_T below this are
   /// inserted where they take no surface face or edge (0: none, the paper's method).
@@ -76,6 +77,14 @@ struct DelaunayMeshOptions {
   /// surface.
   bool whole_first_over_budget = true;
 };
+
+/// Recovery's default cap on Steiner points for n surface vertices: 200 n + 10^4, but not above
+/// 2 * 10^6 unless 20 n + 1000 is (the cap before, kept for large inputs: memory). Fans of
+/// needle triangles need many: prisms over 128 random points on a circle 33-40 n, over 256
+/// points 58 n, over 512 points 108 n (the cap before, 20 n + 1000, refused them all).
+inline std::size_t default_steiner_cap(std::size_t n) {
+  return std::min<std::size_t>(200 * n + 10000, std::max<std::size_t>(20 * n + 1000, 2000000));
+}
 
 /// The Delaunay method on the whole input. Throws std::invalid_argument on a surface it cannot
 /// use (fewer than four affinely independent points, repeated points) and std::runtime_error when
