@@ -5,8 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "tetfront/kernel/predicates.hpp"
 #include "tetfront/mesh/certificate.hpp"
@@ -118,6 +121,41 @@ TEST(Aft, ARepairCycleThatCascadesEndsTheMethod) {
   EXPECT_EQ(y.r.stats.at("over_budget"), 1);
   EXPECT_GT(y.r.leftover.triangles.size(), 0u);
   EXPECT_LT(y.r.stats.at("repairs"), x.r.stats.at("repairs"));
+}
+
+// A strict repair cycle at the widest opening that opens the same cavity and leaves the same
+// front as the one before would repeat itself to the last strict cycle: the relaxed cycles
+// come next. A prism over 64 random points on a circle stalls so from its third strict cycle;
+// skipping the repeats gives the same tets (in another order) with a fraction of the tests.
+TEST(Aft, AStalledStrictCycleEndsTheStrictCycles) {
+  const TriangleSoup s = test::random_fan_prism(64, 0.5, 2);
+  AftOptions all;
+  all.skip_stalled_strict = false;
+  all.early_max_tests_per_step = 0;  // the repeats would run into it
+  const Outcome x = mesh(s, AftOptions{}), y = mesh(s, all);
+  EXPECT_TRUE(x.c.valid) << first_problem(x.c);
+  EXPECT_TRUE(y.c.valid) << first_problem(y.c);
+  EXPECT_EQ(x.r.leftover.triangles.size(), 0u);
+  EXPECT_EQ(y.r.leftover.triangles.size(), 0u);
+  EXPECT_GT(y.r.stats.at("repairs"), all.strict_repairs);
+  EXPECT_LT(x.r.stats.at("repairs"), 8);
+  EXPECT_LT(2 * x.r.stats.at("conflict_tests"), y.r.stats.at("conflict_tests"));
+  auto tets = [](const TetMesh& m) {
+    std::vector<std::array<std::array<double, 3>, 4>> out;
+    for (const auto& t : m.tets) {
+      std::array<std::array<double, 3>, 4> c;
+      for (int i = 0; i < 4; ++i) {
+        const Point3& p = m.points[t[i].index()];
+        c[i] = {p.x, p.y, p.z};
+      }
+      std::sort(c.begin(), c.end());
+      out.push_back(c);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  EXPECT_TRUE(tets(x.r.mesh) == tets(y.r.mesh));
+  EXPECT_FALSE(x.r.mesh.tets == y.r.mesh.tets);  // the order differs
 }
 
 TEST_P(AftPolicies, PlainMethodLeavesACertifiedPartialMesh) {
@@ -363,6 +401,18 @@ TEST(Aft, WorkBudgetStopsATestingOrGrowingFrontEarly) {
   EXPECT_GT(r.r.leftover.triangles.size(), 0u);
   rate.max_tests_per_step = 40;  // above the box's rate: no stop
   EXPECT_EQ(mesh(s, rate).r.stats.at("over_budget"), 0);
+  EXPECT_EQ(r.r.stats.at("early_test_rate"), 0);
+
+  AftOptions early = o;  // the same, from the early rule
+  early.early_rate_after_tests = 1e5;
+  early.early_max_tests_per_step = 20;
+  const Outcome e = mesh(s, early);
+  EXPECT_TRUE(e.c.valid) << first_problem(e.c);
+  EXPECT_EQ(e.r.stats.at("over_budget"), 1);
+  EXPECT_EQ(e.r.stats.at("early_test_rate"), 1);
+  EXPECT_TRUE(e.r.mesh.tets == r.r.mesh.tets);
+  early.early_max_tests_per_step = 40;
+  EXPECT_EQ(mesh(s, early).r.stats.at("over_budget"), 0);
 
   AftOptions grow = o;
   grow.max_front_per_face = 1e-9;  // 10^4 faces at most: the box's own front is more

@@ -337,36 +337,43 @@ TEST(AftDelaunay, OverBudgetTriesTheWholeDomainFirst) {
   EXPECT_EQ(r.mesh.tets.size(), mesh_delaunay(s).mesh.tets.size());
 }
 
-// An AFT that stopped a cascade in its repairs (AftOptions::max_repair_growth): the whole domain
-// is the first attempt, and kept when it keeps the surface (the Delaunay method's own mesh).
-// Where it fails (here recovery is capped at one round, too few for the box's edges), the AFT
-// runs again without the limit and the fallback takes what that leaves (here nothing: the
-// same mesh as with the limit off).
-TEST(AftDelaunay, ACascadeInTheRepairsTriesTheWholeDomainThenTheAftAgain) {
+// An AFT stopped early, by a cascade in its repairs (AftOptions::max_repair_growth) or by testing
+// far more than it advances (early_max_tests_per_step): the whole domain is the first attempt,
+// and kept when it keeps the surface (the Delaunay method's own mesh). Where it fails (here
+// recovery is capped at one round, too few for the box's edges), the AFT runs again without
+// either rule and the fallback takes what that leaves (here nothing: the same mesh as with both
+// rules off).
+TEST(AftDelaunay, AnAftStoppedEarlyTriesTheWholeDomainThenTheAftAgain) {
   const TriangleSoup s = make_box(8);
-  AftOptions o;
-  o.size.k = 1.2;
-  o.max_repair_growth = 1;
-  o.repair_growth_slack = 0;
-  const VolumeResult r = mesh_aft_delaunay(s, o);
-  expect_certified(s, r, "cascade");
-  EXPECT_EQ(r.stats.at("repair_cascade"), 1);
-  EXPECT_EQ(r.stats.at("delaunay_layers"), 1 << 30);  // the whole domain
-  EXPECT_TRUE(r.mesh.tets == mesh_delaunay(s).mesh.tets);
-  EXPECT_EQ(r.stats.count("aft_runs"), 0u);
-
+  AftOptions off;
+  off.size.k = 1.2;
+  off.max_repair_growth = 0;
+  off.early_max_tests_per_step = 0;
+  AftOptions cascade = off;
+  cascade.max_repair_growth = 1;
+  cascade.repair_growth_slack = 0;
+  AftOptions testing = off;  // box(8) makes some 20 conflict tests per step
+  testing.early_max_tests_per_step = 5;
+  testing.early_rate_after_tests = 1e4;
   DelaunayMeshOptions capped;
   capped.max_rounds = 1;
   EXPECT_THROW(mesh_delaunay(s, capped), std::runtime_error);
-  const VolumeResult again = mesh_aft_delaunay(s, o, capped);
-  expect_certified(s, again, "cascade, the whole domain failing");
-  EXPECT_EQ(again.stats.at("aft_runs"), 2);
-  EXPECT_EQ(again.stats.at("repair_cascade"), 0);
-  AftOptions off = o;
-  off.max_repair_growth = 0;
   const VolumeResult plain = mesh_aft_delaunay(s, off, capped);
-  EXPECT_EQ(plain.stats.at("repair_cascade"), 0);
-  EXPECT_TRUE(again.mesh.tets == plain.mesh.tets);
+  expect_certified(s, plain, "both rules off");
+  for (const auto& [o, stat] : {std::pair{cascade, "repair_cascade"}, std::pair{testing, "early_test_rate"}}) {
+    const VolumeResult r = mesh_aft_delaunay(s, o);
+    expect_certified(s, r, stat);
+    EXPECT_EQ(r.stats.at(stat), 1) << stat;
+    EXPECT_EQ(r.stats.at("delaunay_layers"), 1 << 30) << stat;  // the whole domain
+    EXPECT_TRUE(r.mesh.tets == mesh_delaunay(s).mesh.tets) << stat;
+    EXPECT_EQ(r.stats.count("aft_runs"), 0u) << stat;
+
+    const VolumeResult again = mesh_aft_delaunay(s, o, capped);
+    expect_certified(s, again, stat);
+    EXPECT_EQ(again.stats.at("aft_runs"), 2) << stat;
+    EXPECT_EQ(again.stats.at(stat), 0) << stat;
+    EXPECT_TRUE(again.mesh.tets == plain.mesh.tets) << stat;
+  }
 }
 
 TEST(AftDelaunay, NothingLeftNothingAdded) {

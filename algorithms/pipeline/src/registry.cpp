@@ -89,12 +89,15 @@ AftOptions aft_options(const Params& p) {
   o.heap_area_class = non_negative(p, "heap_area_class", o.heap_area_class);
   o.fallback_keep = non_negative(p, "fallback_keep", o.fallback_keep);
   o.strict_repairs = int_in(p, "strict_repairs", o.strict_repairs, 0, 100000);
+  o.skip_stalled_strict = p.get_bool("skip_stalled_strict", o.skip_stalled_strict);
   o.size_smoothing = non_negative(p, "size_smoothing", o.size_smoothing);
   o.max_repair_layers = int_in(p, "max_repair_layers", o.max_repair_layers, 0, 100);
   o.star_faces = int_in(p, "star_faces", o.star_faces, 0, 1000000);
   o.max_tets_per_face = non_negative(p, "max_tets_per_face", o.max_tets_per_face);
   o.max_tests_per_step = non_negative(p, "max_tests_per_step", o.max_tests_per_step);
   o.rate_after_tests = non_negative(p, "rate_after_tests", o.rate_after_tests);
+  o.early_max_tests_per_step = non_negative(p, "early_max_tests_per_step", o.early_max_tests_per_step);
+  o.early_rate_after_tests = non_negative(p, "early_rate_after_tests", o.early_rate_after_tests);
   o.max_front_per_face = non_negative(p, "max_front_per_face", o.max_front_per_face);
   o.max_repair_growth = non_negative(p, "max_repair_growth", o.max_repair_growth);
   o.repair_growth_slack = non_negative(p, "repair_growth_slack", o.repair_growth_slack);

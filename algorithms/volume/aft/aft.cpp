@@ -88,12 +88,13 @@ class Aft {
     // Repair: when the front is stuck, the tets around what is left are taken out again and
     // the larger cavity is closed by a star or meshed afresh (new points allowed, thresholds
     // from the start). Each cycle that does not shrink the leftover takes a wider layer, up to
-    // the widest. After the strict cycles, a cycle at the widest that opened the same cavity as
-    // the one before and left the same front (by their faces' coordinates) ends the repairs: the
-    // next would repeat it.
+    // the widest. A cycle at the widest that opened the same cavity as the one before and left
+    // the same front (by their faces' coordinates) would repeat itself: a strict one ends the
+    // strict cycles (skip_stalled_strict), a relaxed one the repairs.
     std::size_t best = front_.alive();
     int layers = 0;
     std::uint64_t last_opened = 0, last_left = 0;
+    int relaxed_from = o_.strict_repairs;  // the first relaxed cycle
     for (int cycle = 0; cycle < o_.repairs && front_.alive() > 0 && !stats_.over_budget; ++cycle) {
       ++stats_.repairs;
       remove_tets_around_front(layers);
@@ -102,7 +103,7 @@ class Aft {
       if (o_.max_repair_growth > 0)
         cycle_front_budget_ = static_cast<std::size_t>(o_.max_repair_growth * double(front_.alive()) + o_.repair_growth_slack);
       const std::uint64_t opened = front_.fingerprint();
-      const bool relaxed = cycle >= o_.strict_repairs;
+      const bool relaxed = cycle >= relaxed_from;
       if (relaxed) floor_ = o_.min_quality;
       close_by_stars();
       if (front_.alive() > 0) {
@@ -110,15 +111,19 @@ class Aft {
         close_by_stars();
       }
       const std::uint64_t left = front_.fingerprint();
-      const bool repeat = relaxed && cycle > o_.strict_repairs && opened == last_opened && left == last_left;
+      // (A strict cycle repeating the one before is a stall too: the relaxed cycles come next.)
+      const bool repeat = cycle > 0 && (!relaxed || cycle > relaxed_from) && opened == last_opened && left == last_left;
       last_opened = opened, last_left = left;
       if (front_.alive() < best) {
         best = front_.alive();
         layers = 0;
       } else if (layers < o_.max_repair_layers) {
         ++layers;
-      } else if (repeat) {
+      } else if (repeat && relaxed) {
         break;
+      } else if (repeat && o_.skip_stalled_strict) {
+        relaxed_from = cycle + 1;
+        stats_.strict_skipped = static_cast<std::size_t>(std::max(0, o_.strict_repairs - relaxed_from));
       }
     }
     stats_.t_total = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -196,6 +201,7 @@ class Aft {
       if (budget_ > 0 && over_budget()) {
         stats_.over_budget = true;
         stats_.repair_cascade = cascading();
+        stats_.early_test_rate = testing_early();
         break;
       }
       if (advance(f)) {
@@ -215,7 +221,13 @@ class Aft {
     if (o_.max_tests_per_step > 0 && tests > o_.rate_after_tests &&
         tests > o_.max_tests_per_step * static_cast<double>(stats_.steps))
       return true;
-    return (front_budget_ > 0 && front_.alive() > front_budget_) || cascading();
+    return (front_budget_ > 0 && front_.alive() > front_budget_) || cascading() || testing_early();
+  }
+  /// Testing far more than advancing early on (AftOptions::early_max_tests_per_step).
+  bool testing_early() const {
+    const double tests = static_cast<double>(stats_.conflict_tests);
+    return o_.early_max_tests_per_step > 0 && tests > o_.early_rate_after_tests &&
+           tests > o_.early_max_tests_per_step * static_cast<double>(stats_.steps);
   }
   /// This repair cycle's front is past its budget (AftOptions::max_repair_growth).
   bool cascading() const { return cycle_front_budget_ > 0 && front_.alive() > cycle_front_budget_; }

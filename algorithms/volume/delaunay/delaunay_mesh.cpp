@@ -359,20 +359,26 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
                                const DelaunayMeshOptions& delaunay) {
   const auto t0 = std::chrono::steady_clock::now();
   VolumeResult r = mesh_aft(surface, aft);
-  const bool cascade = r.stats.count("repair_cascade") && r.stats.at("repair_cascade") > 0;
-  if (!cascade) return fall_back(surface, std::move(r), delaunay, t0, Whole::Also);
-  // The AFT stopped a repair cycle's cascade (AftOptions::max_repair_growth), which would have
-  // gone on to the work budget, where the fallback meshes the whole domain first: the same
-  // attempt, made sooner. Where it fails, the AFT runs again without that limit and the
-  // fallback takes what it leaves (on the corpus only mpi.off: the Delaunay method fails on it
-  // alone, and on the 116 faces the strict cycles leave, but meshes the front of its cascade).
-  // The whole domain is not tried again: the same input, the same failure.
+  auto stat = [&](const char* k) { return r.stats.count(k) && r.stats.at(k) > 0; };
+  // The AFT stopped early, at a repair cycle's cascade (AftOptions::max_repair_growth) or
+  // testing far more than advancing (early_max_tests_per_step), where it would have gone on to
+  // the work budget and the fallback would mesh the whole domain first: the same attempt, made
+  // sooner. Or it skipped strict repair cycles that stalled (skip_stalled_strict), which on the
+  // corpus leaves the same tets. Where the fallback then fails, the AFT runs again without
+  // these three shortcuts and the fallback takes what it leaves (on the corpus only mpi.off:
+  // the Delaunay method fails on it alone, and on the 116 faces the strict cycles leave, but
+  // meshes the front of its cascade). The whole domain is not tried again: the same input, the
+  // same failure.
+  const bool early = stat("repair_cascade") || stat("early_test_rate");
+  if (!early && !stat("strict_cycles_skipped")) return fall_back(surface, std::move(r), delaunay, t0, Whole::Also);
   try {
-    return fall_back(surface, std::move(r), delaunay, t0, Whole::Only);
+    return fall_back(surface, std::move(r), delaunay, t0, early ? Whole::Only : Whole::Also);
   } catch (const std::runtime_error&) {
   }
   AftOptions again = aft;
   again.max_repair_growth = 0;
+  again.early_max_tests_per_step = 0;
+  again.skip_stalled_strict = false;
   VolumeResult out = fall_back(surface, mesh_aft(surface, again), delaunay, t0, Whole::Not);
   out.stats["aft_runs"] = 2;
   return out;

@@ -101,6 +101,11 @@ struct AftOptions {
   ///   90 per step; where it ran over the budget, 130 to 2,900 (cheese 1,060, turbine 206).
   double max_tests_per_step = 100;
   double rate_after_tests = 1e7;
+  /// - the same, earlier and steeper: more than early_rate_after_tests conflict tests at more
+  ///   than early_max_tests_per_step per step (0: off). aft+delaunay runs the AFT again
+  ///   without it (and without max_repair_growth) where the whole domain then fails.
+  double early_max_tests_per_step = 250;
+  double early_rate_after_tests = 3e6;
   /// - ever smaller tets: with the coarsening size, a front of more than this many times N_F
   ///   + 10^4 faces (0: off, the default). Elsewhere on the corpus the front never grew past
   ///   2.5 N_F; in such cascades it reached 14-120 N_F (dino, femur, hand, mpi). At 4 the AFT
@@ -130,6 +135,9 @@ struct AftOptions {
   /// In the first `strict_repairs` cycles (and the stage before them) no tet below
   /// first_round_quality is made; after them the thresholds relax down to min_quality.
   int strict_repairs = 16;
+  /// A strict cycle at the widest opening that repeats the one before ends the strict cycles:
+  /// the relaxed ones follow at once (false: all strict_repairs cycles are made).
+  bool skip_stalled_strict = true;
   int max_repair_layers = 1;  ///< the widest opening: tets within this many layers of the front
   /// Pieces of a stuck front with at most this many faces are closed by a star from one point
   /// (one of their vertices, or a new point placed for the best worst quality) when every tet
