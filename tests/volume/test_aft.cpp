@@ -390,29 +390,26 @@ TEST(Aft, WorkBudgetStopsATestingOrGrowingFrontEarly) {
   const TriangleSoup s = make_box(30);  // 10,800 faces, some 27 conflict tests per step
   AftOptions o;
   o.repairs = 0;
-  AftOptions rate = o;
-  rate.rate_after_tests = 1e5;
-  rate.max_tests_per_step = 20;
-  const Outcome r = mesh(s, rate);
-  EXPECT_TRUE(r.c.valid) << first_problem(r.c);
-  EXPECT_EQ(r.r.stats.at("over_budget"), 1);
-  EXPECT_GT(r.r.stats.at("conflict_tests"), 1e5);
-  EXPECT_LT(r.r.stats.at("conflict_tests"), 2e5);
-  EXPECT_GT(r.r.leftover.triangles.size(), 0u);
-  rate.max_tests_per_step = 40;  // above the box's rate: no stop
-  EXPECT_EQ(mesh(s, rate).r.stats.at("over_budget"), 0);
+  // Past 10^5 tests at more than `per_step` per step: by the rule, or by its early twin.
+  auto with_rate = [&](bool early, double per_step) {
+    AftOptions x = o;
+    (early ? x.early_rate_after_tests : x.rate_after_tests) = 1e5;
+    (early ? x.early_max_tests_per_step : x.max_tests_per_step) = per_step;
+    return mesh(s, x);
+  };
+  const Outcome r = with_rate(false, 20), e = with_rate(true, 20);
+  for (const Outcome* x : {&r, &e}) {
+    EXPECT_TRUE(x->c.valid) << first_problem(x->c);
+    EXPECT_EQ(x->r.stats.at("over_budget"), 1);
+    EXPECT_GT(x->r.stats.at("conflict_tests"), 1e5);
+    EXPECT_LT(x->r.stats.at("conflict_tests"), 2e5);
+    EXPECT_GT(x->r.leftover.triangles.size(), 0u);
+  }
   EXPECT_EQ(r.r.stats.at("early_test_rate"), 0);
-
-  AftOptions early = o;  // the same, from the early rule
-  early.early_rate_after_tests = 1e5;
-  early.early_max_tests_per_step = 20;
-  const Outcome e = mesh(s, early);
-  EXPECT_TRUE(e.c.valid) << first_problem(e.c);
-  EXPECT_EQ(e.r.stats.at("over_budget"), 1);
   EXPECT_EQ(e.r.stats.at("early_test_rate"), 1);
   EXPECT_TRUE(e.r.mesh.tets == r.r.mesh.tets);
-  early.early_max_tests_per_step = 40;
-  EXPECT_EQ(mesh(s, early).r.stats.at("over_budget"), 0);
+  for (bool early : {false, true})  // 40 per step is above the box's rate: no stop
+    EXPECT_EQ(with_rate(early, 40).r.stats.at("over_budget"), 0) << early;
 
   AftOptions grow = o;
   grow.max_front_per_face = 1e-9;  // 10^4 faces at most: the box's own front is more
