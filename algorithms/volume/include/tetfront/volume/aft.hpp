@@ -102,8 +102,10 @@ struct AftOptions {
   double max_tests_per_step = 100;
   double rate_after_tests = 1e7;
   /// - the same, earlier and steeper: more than early_rate_after_tests conflict tests at more
-  ///   than early_max_tests_per_step per step (0: off). aft+delaunay runs the AFT again
-  ///   without it (and without max_repair_growth) where the whole domain then fails.
+  ///   than early_max_tests_per_step per step (0: off). No corpus model whose AFT closes or
+  ///   stops within the budget passes it (shape.stl: 219 per step over its whole run); 15 that
+  ///   ran to the budget do, 1-2.5 s sooner. aft+delaunay runs the AFT again without it (nor
+  ///   max_repair_growth, nor skip_stalled_strict) where the whole domain then fails.
   double early_max_tests_per_step = 250;
   double early_rate_after_tests = 3e6;
   /// - ever smaller tets: with the coarsening size, a front of more than this many times N_F

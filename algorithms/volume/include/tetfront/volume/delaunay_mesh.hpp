@@ -80,7 +80,7 @@ struct DelaunayMeshOptions {
 
 /// Recovery's default cap on Steiner points for n surface vertices: 200 n + 10^4, but not above
 /// 2 * 10^6 unless 20 n + 1000 is (the cap before, kept for large inputs: memory). Fans of
-/// needle triangles need many: prisms over 128 random points on a circle 33-40 n, over 256
+/// needle triangles need many: prisms over 128 random points on a circle 26-41 n, over 256
 /// points 58 n, over 512 points 108 n (the cap before, 20 n + 1000, refused them all).
 inline std::size_t default_steiner_cap(std::size_t n) {
   return std::min<std::size_t>(200 * n + 10000, std::max<std::size_t>(20 * n + 1000, 2000000));
