@@ -99,8 +99,11 @@ struct AftOptions {
   /// - testing without advancing: more than rate_after_tests conflict tests, at more than
   ///   max_tests_per_step per step on average (0: off). On the corpus the AFT closes, at most
   ///   90 per step; where it ran over the budget, 130 to 2,900 (cheese 1,060, turbine 206).
+  ///   Of the models the AFT closes or stops within the budget, those past 6 * 10^6 tests
+  ///   (bunny00, refined_elephant, armadillo) make at most 46 per step; at 6 * 10^6 instead of
+  ///   10^7, turbine, sh2 and rotor stop 4 * 10^6 tests sooner, with the same meshes.
   double max_tests_per_step = 100;
-  double rate_after_tests = 1e7;
+  double rate_after_tests = 6e6;
   /// - the same, earlier and steeper: more than early_rate_after_tests conflict tests at more
   ///   than early_max_tests_per_step per step (0: off). No corpus model whose AFT closes or
   ///   stops within the budget passes it (shape.stl: 219 per step over its whole run); 15 that
