@@ -213,22 +213,21 @@ class Aft {
     }
   }
 
-  /// The work budget (AftOptions::max_tets_per_face and the two rules after it) is spent.
+  /// The work budget (AftOptions::max_tets_per_face and the rules after it) is spent.
   bool over_budget() const {
     if (mesh_.tets.size() - stats_.tets_removed > budget_ || stats_.conflict_tests > test_budget_)
       return true;
-    const double tests = static_cast<double>(stats_.conflict_tests);
-    if (o_.max_tests_per_step > 0 && tests > o_.rate_after_tests &&
-        tests > o_.max_tests_per_step * static_cast<double>(stats_.steps))
-      return true;
+    if (testing_past(o_.rate_after_tests, o_.max_tests_per_step)) return true;
     return (front_budget_ > 0 && front_.alive() > front_budget_) || cascading() || testing_early();
   }
-  /// Testing far more than advancing early on (AftOptions::early_max_tests_per_step).
-  bool testing_early() const {
+  /// More than `after` conflict tests, at more than `per_step` per step on average (per_step 0:
+  /// never).
+  bool testing_past(double after, double per_step) const {
     const double tests = static_cast<double>(stats_.conflict_tests);
-    return o_.early_max_tests_per_step > 0 && tests > o_.early_rate_after_tests &&
-           tests > o_.early_max_tests_per_step * static_cast<double>(stats_.steps);
+    return per_step > 0 && tests > after && tests > per_step * static_cast<double>(stats_.steps);
   }
+  /// Testing far more than advancing early on (AftOptions::early_max_tests_per_step).
+  bool testing_early() const { return testing_past(o_.early_rate_after_tests, o_.early_max_tests_per_step); }
   /// This repair cycle's front is past its budget (AftOptions::max_repair_growth).
   bool cascading() const { return cycle_front_budget_ > 0 && front_.alive() > cycle_front_budget_; }
 
