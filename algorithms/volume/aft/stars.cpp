@@ -5,6 +5,7 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "tetfront/improve/pattern_search.hpp"
 #include "tetfront/kernel/measures.hpp"
 
 namespace tetfront::aft {
@@ -71,19 +72,9 @@ std::optional<StarApex> star_apex(const FrontState& front, const std::vector<Poi
   for (std::uint32_t v : verts) step = std::max(step, std::sqrt(dist2(x, points[v])));
   step *= 0.25;
   double wx = worst(x, FrontState::kNone);
-  for (int it = 0; it < 200 && step > 1e-4 * rho; ++it) {
-    Point3 next = x;
-    double wn = wx;
-    for (int axis = 0; axis < 3; ++axis)
-      for (double sgn : {-1.0, 1.0}) {
-        Point3 y = x;
-        (axis == 0 ? y.x : axis == 1 ? y.y : y.z) += sgn * step;
-        const double wy = worst(y, FrontState::kNone);
-        if (wy > wn) wn = wy, next = y;
-      }
-    if (wn > wx) x = next, wx = wn;
-    else step *= 0.5;
-  }
+  x = pattern_search(x, wx, step, 1e-4 * rho, 200,
+                     [&](const Point3& y, double) { return worst(y, FrontState::kNone); },
+                     [](const Point3&, double, double, std::vector<Point3>&) {});
   // Prefer an existing vertex unless the new point is clearly better.
   const bool use_new = wx * new_point_weight > best;
   const double q = use_new ? wx : best;
