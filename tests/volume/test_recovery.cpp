@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <string>
 #include <random>
 
 #include "recovery.hpp"
@@ -27,6 +29,46 @@ TEST(Recovery, NearlyCollinearEdgesAreSplitOnCommonSpheres) {
     EXPECT_LT(r.steiner_edges(), 100u) << "seed " << seed;
     EXPECT_LT(r.steiner_faces(), 20u) << "seed " << seed;
   }
+}
+
+// Recovery of 54 faces of mpi.off around a thin face that lies along its long edge (2e-5 wide,
+// 10 long). Face points there, where edges cross it, lie next to the edge, in the way of its
+// subsegment; its split puts an edge across the face again right beside it, and so on: one
+// face took 650 points in 1000 rounds, and recovery failed. Once a face has taken
+// onto_edges_after points, recovery starts again with such points put onto the subsegment.
+TEST(Recovery, FacePointsNearlyOnAnEdgeGoOntoIt) {
+  std::ifstream in(std::string(TETFRONT_TEST_DATA) + "/recovery/mpi_thin_face.txt");
+  ASSERT_TRUE(in.good());
+  std::string line;
+  while (in.peek() == '#') std::getline(in, line);
+  std::size_t nv = 0, nf = 0;
+  in >> nv >> nf;
+  std::vector<Point3> pts(nv);
+  for (auto& p : pts) in >> p.x >> p.y >> p.z;
+  std::vector<std::array<u32, 3>> faces(nf);
+  for (auto& f : faces) in >> f[0] >> f[1] >> f[2];
+  ASSERT_TRUE(in.good());
+  ASSERT_EQ(faces.size(), 54u);
+
+  DelaunayMeshOptions never;
+  never.onto_edges_after = 1u << 30;
+  never.max_rounds = 300;
+  Recovery stuck(pts, faces, never);
+  EXPECT_THROW(stuck.recover(), std::runtime_error);
+  EXPECT_GT(stuck.max_face_points(), 100u);
+
+  DelaunayMeshOptions from_start;
+  from_start.onto_edges_after = 0;
+  Recovery r(pts, faces, from_start);
+  ASSERT_NO_THROW(r.recover());
+  EXPECT_LT(r.rounds(), 100);
+  EXPECT_LT(r.max_face_points(), 20u);
+
+  // The default: the first way until a face has taken 64 points, then the second.
+  DelaunayMeshOptions o;
+  Recovery first(pts, faces, o);
+  EXPECT_THROW(first.recover(), FacePointsOnEdges);
+  EXPECT_EQ(first.max_face_points(), o.onto_edges_after + 1);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -87,8 +88,19 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
   std::vector<Point3> pts;
   for (u32 v : global) pts.push_back(surface.points[v]);
 
-  Recovery rec(pts, faces, options);
-  rec.recover();
+  std::optional<Recovery> rec_once;
+  bool onto_edges = options.onto_edges_after == 0;
+  try {
+    rec_once.emplace(pts, faces, options);
+    rec_once->recover();
+  } catch (const delaunay_detail::FacePointsOnEdges&) {
+    DelaunayMeshOptions again = options;
+    again.onto_edges_after = 0;
+    onto_edges = true;
+    rec_once.emplace(pts, faces, again);
+    rec_once->recover();
+  }
+  Recovery& rec = *rec_once;
   const double t_recover = seconds_since(t0);
   rec.classify();
   const auto t_refine0 = std::chrono::steady_clock::now();
@@ -152,6 +164,7 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
   s["steiner_stars_smoothed"] = double(conf.smoothed);
   s["layered_faces"] = double(rec.layered_faces());
   s["recovery_rounds"] = double(rec.rounds());
+  s["recovery_onto_edges"] = onto_edges ? 1 : 0;
   s["refinement_points"] = double(refined);
   s["conformity_failed_fan"] = double(conf.failures.fan);
   s["conformity_failed_polygon"] = double(conf.failures.polygon);

@@ -11,6 +11,7 @@
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
+#include <tuple>
 #include <vector>
 
 #include "tetfront/kernel/construction.hpp"
@@ -46,6 +47,13 @@ enum class Kind : std::uint8_t { Input, OnEdge, OnFace, Interior };
 // ---------------------------------------------------------------------------------------------
 // Stage 1 and 2: the conforming Delaunay triangulation and the inside cells.
 
+/// Thrown by Recovery::recover() when an input face has taken more Steiner points than
+/// DelaunayMeshOptions::onto_edges_after: the recovery is to start again with face points
+/// nearly on a subsegment put onto it.
+struct FacePointsOnEdges : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 class Recovery {
  public:
   Recovery(const std::vector<Point3>& pts, const std::vector<std::array<u32, 3>>& faces,
@@ -58,6 +66,7 @@ class Recovery {
                                     std::to_string(i) + " have the same coordinates");
     max_steiner_ = o.max_steiner ? o.max_steiner : default_steiner_cap(pts.size());
     max_rounds_ = o.max_rounds;
+    onto_edges_after_ = o.onto_edges_after;
     kind_.assign(pts.size(), Kind::Input);
     owner_.assign(pts.size(), kNone);
     vertex_faces_.resize(pts.size());
@@ -194,6 +203,7 @@ class Recovery {
   /// upper layers), counted once per cell side in classify().
   std::size_t layered_faces() const { return layered_faces_; }
   int rounds() const { return rounds_; }
+  u32 max_face_points() const { return max_face_points_; }
   const std::vector<std::array<u32, 3>>& faces() const { return faces_; }
 
  private:
@@ -451,20 +461,78 @@ class Recovery {
     }
     std::vector<Point3> inserts;
     std::vector<u32> owners;
+    struct EdgeSplit {
+      u32 edge;
+      double t;
+    };
+    std::vector<EdgeSplit> edge_splits;
     for (u32 g : uncovered) {
       Point3 p;
-      if (!crossing_point(g, start, list, p)) {
+      const bool crossing = crossing_point(g, start, list, p);
+      if (!crossing) {
         // No edge crosses g's interior (the rounding of earlier Steiner points can leave a face
         // uncovered that way): split it at its centroid.
         const auto& P = dt_.points();
         const Point3 &a = P[faces_[g][0]], &b = P[faces_[g][1]], &c = P[faces_[g][2]];
         p = {(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3, (a.z + b.z + c.z) / 3};
       }
+      // A crossing nearly on one of g's subsegments goes onto that subsegment instead (see
+      // onto_subsegment()). The centroid does not: there no edge crosses g, and the subsegment's
+      // split may leave it so, the same centroid asked for again.
+      if (crossing && onto_edges_after_ == 0) {
+        const auto [e, t] = onto_subsegment(g, p);
+        if (e != kNone) {
+          edge_splits.push_back({e, t});
+          continue;
+        }
+      }
       inserts.push_back(p);
       owners.push_back(g);
     }
-    for (std::size_t i = 0; i < inserts.size(); ++i) add_steiner(inserts[i], Kind::OnFace, owners[i]);
+    if (face_points_.size() < faces_.size()) face_points_.resize(faces_.size(), 0);
+    for (std::size_t i = 0; i < inserts.size(); ++i) {
+      add_steiner(inserts[i], Kind::OnFace, owners[i]);
+      max_face_points_ = std::max(max_face_points_, ++face_points_[owners[i]]);
+    }
+    if (onto_edges_after_ > 0 && max_face_points_ > onto_edges_after_)
+      throw FacePointsOnEdges("Delaunay method: an input face took more than " +
+                              std::to_string(onto_edges_after_) + " Steiner points");
+    // Each split once (two faces on an edge may ask for the same), and one per subsegment.
+    std::sort(edge_splits.begin(), edge_splits.end(), [](const EdgeSplit& a, const EdgeSplit& b) {
+      return std::tie(a.edge, a.t) < std::tie(b.edge, b.t);
+    });
+    for (std::size_t i = 0; i < edge_splits.size(); ++i) {
+      const EdgeSplit& s = edge_splits[i];
+      if (i > 0 && edge_splits[i - 1].edge == s.edge) {
+        const auto& pts = edge_points_[s.edge];
+        // The subsegment that holds s.t: skip if the previous split was made in it.
+        const auto it = std::upper_bound(pts.begin(), pts.end(), std::make_pair(s.t, 0u),
+                                         [](const auto& x, const auto& y) { return x.first < y.first; });
+        if (it != pts.begin() && std::prev(it)->first == edge_splits[i - 1].t) continue;
+      }
+      split_edge(s.edge, s.t);
+    }
     return true;
+  }
+
+  /// Where a Steiner point p for input face g lies nearly on one of g's subsegments (within
+  /// 1e-3 of its length of its line, and inside the ball on its diameter): that edge and p's
+  /// projection on it, else (kNone, NaN). On a thin face, whose points all lie next to its long
+  /// edge, a face point there puts the edge's subsegment out of the triangulation, that split
+  /// puts an edge across the face again right beside it, and so on: mpi.off's whole domain ran
+  /// 1000 rounds of one or two points each, converging on one spot of an edge. Put on the edge,
+  /// the point splits the subsegment where the crossing was.
+  std::pair<u32, double> onto_subsegment(u32 g, const Point3& p) const {
+    const auto& P = dt_.points();
+    for (u32 e : face_edges_[g]) {
+      const auto& pts = edge_points_[e];
+      for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+        if (!(angle_cos(P[pts[i].second], p, P[pts[i + 1].second]) < 0)) continue;
+        const double t = split_at(e, pts[i].first, pts[i + 1].first, p, true, true);
+        if (!std::isnan(t)) return {e, t};
+      }
+    }
+    return {kNone, NAN};
   }
 
   /// The faces on g make a disk bounded by g's subsegments: each subsegment in one of them,
@@ -551,6 +619,7 @@ class Recovery {
   Delaunay3 dt_;
   std::size_t max_steiner_ = 0, steiner_edges_ = 0, steiner_faces_ = 0, layered_faces_ = 0;
   int max_rounds_ = 0, rounds_ = 0;
+  u32 onto_edges_after_ = 0;
   std::vector<Kind> kind_;
   std::vector<u32> owner_;
   std::vector<std::uint8_t> label_;  // per cell: 1 inside, 2 outside
@@ -565,6 +634,8 @@ class Recovery {
   u32 checked_points_ = 0;             // the vertices at the last edge check
   std::vector<std::uint8_t> face_touched_;  // per vertex: on a new cell since the last face check
   std::vector<std::uint8_t> covered_;       // per input face: covered at the last face check
+  std::vector<u32> face_points_;            // per input face: the Steiner points put on it
+  u32 max_face_points_ = 0;
   std::vector<std::uint8_t> axis_;  // per input face: the coordinate dropped in projections
   std::vector<Sign> axis_sign_;      // and the face's orientation in that projection
 };

@@ -27,6 +27,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 
 #include "tetfront/volume/aft.hpp"
 #include "tetfront/volume/result.hpp"
@@ -35,7 +36,15 @@ namespace tetfront {
 
 struct DelaunayMeshOptions {
   std::size_t max_steiner = 0;  ///< cap on recovery's Steiner points (0: default_steiner_cap(N_V))
-  int max_rounds = 1000;        ///< cap on recovery rounds (mpi.off needs 790, in 3 s)
+  int max_rounds = 1000;        ///< cap on recovery rounds
+  /// Geometry recovery inserts a face's Steiner point where an edge crosses it. Once an input
+  /// face has taken more than this many, recovery starts again with such points put onto the
+  /// face's subsegment instead where they lie nearly on one (0: that way from the start). On a
+  /// thin face, whose points all lie next to its long edge, each face point puts that edge's
+  /// subsegment out of the triangulation and its split puts an edge across the face again right
+  /// beside it: mpi.off's whole domain took 646 points on one face in 1000 rounds, and failed.
+  /// On the corpus's recoveries that finish, no face takes more than 49.
+  std::uint32_t onto_edges_after = 64;
   /// Delaunay refinement after recovery: circumcentres of inside tets with q_T below this are
   /// inserted where they take no surface face or edge (0: none, the paper's method).
   double refine_quality = 0.2;
