@@ -31,23 +31,32 @@ TEST(Recovery, NearlyCollinearEdgesAreSplitOnCommonSpheres) {
   }
 }
 
-// Recovery of 54 faces of mpi.off around a thin face that lies along its long edge (2e-5 wide,
-// 10 long). Face points there, where edges cross it, lie next to the edge, in the way of its
-// subsegment; its split puts an edge across the face again right beside it, and so on: one
-// face took 650 points in 1000 rounds, and recovery failed. Once a face has taken
-// onto_edges_after points, recovery starts again with such points put onto the subsegment.
-TEST(Recovery, FacePointsNearlyOnAnEdgeGoOntoIt) {
+// 54 faces of mpi.off around a thin face that lies along its long edge (2e-5 wide, 10 long).
+struct ThinFaceExcerpt {
+  std::vector<Point3> pts;
+  std::vector<std::array<u32, 3>> faces;
+};
+ThinFaceExcerpt read_thin_face_excerpt() {
+  ThinFaceExcerpt x;
   std::ifstream in(std::string(TETFRONT_TEST_DATA) + "/recovery/mpi_thin_face.txt");
-  ASSERT_TRUE(in.good());
   std::string line;
   while (in.peek() == '#') std::getline(in, line);
   std::size_t nv = 0, nf = 0;
   in >> nv >> nf;
-  std::vector<Point3> pts(nv);
-  for (auto& p : pts) in >> p.x >> p.y >> p.z;
-  std::vector<std::array<u32, 3>> faces(nf);
-  for (auto& f : faces) in >> f[0] >> f[1] >> f[2];
-  ASSERT_TRUE(in.good());
+  x.pts.resize(nv);
+  for (auto& p : x.pts) in >> p.x >> p.y >> p.z;
+  x.faces.resize(nf);
+  for (auto& f : x.faces) in >> f[0] >> f[1] >> f[2];
+  if (!in) x.faces.clear();
+  return x;
+}
+
+// Face points on the thin face, where edges cross it, lie next to its long edge, in the way of
+// the subsegment beside them; its split puts an edge across the face again right there, and so
+// on: one face took 650 points in 1000 rounds, and recovery failed. Once a face has taken
+// onto_edges_after points, recovery starts again with such points put onto the subsegment.
+TEST(Recovery, FacePointsNearlyOnAnEdgeGoOntoIt) {
+  const auto [pts, faces] = read_thin_face_excerpt();
   ASSERT_EQ(faces.size(), 54u);
 
   DelaunayMeshOptions never;
@@ -69,6 +78,48 @@ TEST(Recovery, FacePointsNearlyOnAnEdgeGoOntoIt) {
   Recovery first(pts, faces, o);
   EXPECT_THROW(first.recover(), FacePointsOnEdges);
   EXPECT_EQ(first.max_face_points(), o.onto_edges_after + 1);
+  Recovery second(pts, faces, o, true);
+  ASSERT_NO_THROW(second.recover());
+  EXPECT_EQ(second.rounds(), r.rounds());
+  EXPECT_EQ(second.steiner_edges() + second.steiner_faces(), r.steiner_edges() + r.steiner_faces());
+}
+
+// The 20 of those faces nearest the thin face's spot: here the first way finishes, and the
+// second cycles (one face took 250 points in 1000 rounds), so it is not the default from the
+// start; and a face with more than onto_edges_after points the second way gives up.
+TEST(Recovery, OntoTheEdgesIsNotTheFirstWay) {
+  auto [pts, faces] = read_thin_face_excerpt();
+  ASSERT_EQ(faces.size(), 54u);
+  const Point3 spot{-6.0240855, -10.0290886, -4.51987};
+  std::erase_if(faces, [&](const std::array<u32, 3>& f) {
+    return std::min({dist(pts[f[0]], spot), dist(pts[f[1]], spot), dist(pts[f[2]], spot)}) >= 5;
+  });
+  ASSERT_EQ(faces.size(), 20u);
+  // Their points alone (each point is a vertex of the triangulation).
+  std::vector<u32> local(pts.size(), kNone);
+  std::vector<Point3> used;
+  for (auto& f : faces)
+    for (u32& v : f) {
+      if (local[v] == kNone) local[v] = static_cast<u32>(used.size()), used.push_back(pts[v]);
+      v = local[v];
+    }
+  pts = used;
+  DelaunayMeshOptions o;
+  Recovery first(pts, faces, o);
+  ASSERT_NO_THROW(first.recover());
+  EXPECT_LT(first.rounds(), 40);
+  EXPECT_LE(first.max_face_points(), o.onto_edges_after);
+
+  Recovery second(pts, faces, o, true);
+  try {
+    second.recover();
+    ADD_FAILURE() << "the second way finished";
+  } catch (const FacePointsOnEdges&) {
+    ADD_FAILURE() << "the second way asked to start again";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("gave up"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(second.max_face_points(), o.onto_edges_after + 1);
 }
 
 }  // namespace

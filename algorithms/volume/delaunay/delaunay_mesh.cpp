@@ -94,10 +94,8 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
     rec_once.emplace(pts, faces, options);
     rec_once->recover();
   } catch (const delaunay_detail::FacePointsOnEdges&) {
-    DelaunayMeshOptions again = options;
-    again.onto_edges_after = 0;
     onto_edges = true;
-    rec_once.emplace(pts, faces, again);
+    rec_once.emplace(pts, faces, options, true);
     rec_once->recover();
   }
   Recovery& rec = *rec_once;

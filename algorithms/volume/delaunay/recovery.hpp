@@ -49,15 +49,17 @@ enum class Kind : std::uint8_t { Input, OnEdge, OnFace, Interior };
 
 /// Thrown by Recovery::recover() when an input face has taken more Steiner points than
 /// DelaunayMeshOptions::onto_edges_after: the recovery is to start again with face points
-/// nearly on a subsegment put onto it.
+/// nearly on a subsegment put onto it (Recovery's onto_edges).
 struct FacePointsOnEdges : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
 class Recovery {
  public:
+  /// onto_edges: face points nearly on a subsegment go onto it (onto_subsegment()), as after
+  /// FacePointsOnEdges.
   Recovery(const std::vector<Point3>& pts, const std::vector<std::array<u32, 3>>& faces,
-           const DelaunayMeshOptions& o)
+           const DelaunayMeshOptions& o, bool onto_edges = false)
       : faces_(faces), dt_(pts) {
     for (u32 i = 0; i < pts.size(); ++i)
       if (dt_.input_vertex()[i] != i)
@@ -66,7 +68,8 @@ class Recovery {
                                     std::to_string(i) + " have the same coordinates");
     max_steiner_ = o.max_steiner ? o.max_steiner : default_steiner_cap(pts.size());
     max_rounds_ = o.max_rounds;
-    onto_edges_after_ = o.onto_edges_after;
+    face_point_limit_ = o.onto_edges_after;
+    onto_edges_ = onto_edges || o.onto_edges_after == 0;
     kind_.assign(pts.size(), Kind::Input);
     owner_.assign(pts.size(), kNone);
     vertex_faces_.resize(pts.size());
@@ -479,7 +482,7 @@ class Recovery {
       // A crossing nearly on one of g's subsegments goes onto that subsegment instead (see
       // onto_subsegment()). The centroid does not: there no edge crosses g, and the subsegment's
       // split may leave it so, the same centroid asked for again.
-      if (crossing && onto_edges_after_ == 0) {
+      if (crossing && onto_edges_) {
         const auto [e, t] = onto_subsegment(g, p);
         if (e != kNone) {
           edge_splits.push_back({e, t});
@@ -494,9 +497,13 @@ class Recovery {
       add_steiner(inserts[i], Kind::OnFace, owners[i]);
       max_face_points_ = std::max(max_face_points_, ++face_points_[owners[i]]);
     }
-    if (onto_edges_after_ > 0 && max_face_points_ > onto_edges_after_)
-      throw FacePointsOnEdges("Delaunay method: an input face took more than " +
-                              std::to_string(onto_edges_after_) + " Steiner points");
+    if (face_point_limit_ > 0 && max_face_points_ > face_point_limit_) {
+      const std::string what = "an input face took more than " + std::to_string(face_point_limit_) + " Steiner points";
+      // Put onto the edges, as many points on one face are a recovery that cycles the other
+      // way (part.off's cavity: 1,215 points, the cap, in 1.7 s): given up.
+      if (onto_edges_) throw std::runtime_error("Delaunay method: geometry recovery gave up (" + what + " both ways)");
+      throw FacePointsOnEdges("Delaunay method: " + what);
+    }
     // Each split once (two faces on an edge may ask for the same), and one per subsegment.
     std::sort(edge_splits.begin(), edge_splits.end(), [](const EdgeSplit& a, const EdgeSplit& b) {
       return std::tie(a.edge, a.t) < std::tie(b.edge, b.t);
@@ -619,7 +626,8 @@ class Recovery {
   Delaunay3 dt_;
   std::size_t max_steiner_ = 0, steiner_edges_ = 0, steiner_faces_ = 0, layered_faces_ = 0;
   int max_rounds_ = 0, rounds_ = 0;
-  u32 onto_edges_after_ = 0;
+  u32 face_point_limit_ = 0;  // face points on one input face before giving up this way
+  bool onto_edges_ = false;
   std::vector<Kind> kind_;
   std::vector<u32> owner_;
   std::vector<std::uint8_t> label_;  // per cell: 1 inside, 2 outside

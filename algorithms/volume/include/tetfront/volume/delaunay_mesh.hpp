@@ -43,7 +43,8 @@ struct DelaunayMeshOptions {
   /// thin face, whose points all lie next to its long edge, each face point puts that edge's
   /// subsegment out of the triangulation and its split puts an edge across the face again right
   /// beside it: mpi.off's whole domain took 646 points on one face in 1000 rounds, and failed.
-  /// On the corpus's recoveries that finish, no face takes more than 49.
+  /// On the corpus's recoveries that finish, no face takes more than 49. Should one take more
+  /// that way too, recovery gives up.
   std::uint32_t onto_edges_after = 64;
   /// Delaunay refinement after recovery: circumcentres of inside tets with q_T below this are
   /// inserted where they take no surface face or edge (0: none, the paper's method).
