@@ -4,6 +4,7 @@ add_executable(kernel_tests
   kernel/test_intersection.cpp
   kernel/test_construction.cpp
   kernel/test_measures.cpp
+  kernel/test_polygon_triangulation.cpp
 )
 target_include_directories(kernel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${GMP_INCLUDE_DIR})
 target_link_libraries(kernel_tests PRIVATE tetfront_kernel tetfront_kernel_check CGAL::CGAL GTest::gtest_main

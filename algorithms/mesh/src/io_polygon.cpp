@@ -40,7 +40,10 @@ void triangulate_polygons(const std::filesystem::path& file, const Polygons& p, 
     std::vector<Point2> flat;
     for (std::uint32_t v : ring) flat.push_back(proj(v));
     std::vector<std::array<std::uint32_t, 3>> cut;
-    if (!ear_clip(flat, sense, cut)) fail("no ear (is it simple and planar enough to project?)");
+    // The triangulation with the largest smallest angle: greedy ears could leave a cap of
+    // three nearly collinear vertices (mpi.off: 1e-5 rad wide, 10 long), which caps the quality
+    // of every tet on it and on which geometry recovery cycled.
+    if (!triangulate_best(flat, sense, cut)) fail("no triangulation (is it simple and planar enough to project?)");
     for (const auto& t : cut)
       s.triangles.push_back({{VertexId(ring[t[0]]), VertexId(ring[t[1]]), VertexId(ring[t[2]])}, 0});
   }
