@@ -367,10 +367,16 @@ TEST(AftDelaunay, AnAftStoppedEarlyTriesTheWholeDomainThenTheAftAgain) {
     EXPECT_EQ(r.stats.at("delaunay_layers"), 1 << 30) << stat;  // the whole domain
     EXPECT_TRUE(r.mesh.tets == mesh_delaunay(s).mesh.tets) << stat;
     EXPECT_EQ(r.stats.count("aft_runs"), 0u) << stat;
+    EXPECT_EQ(r.stats.at("fallback_attempts"), 1) << stat;
+    EXPECT_LE(r.stats.at("aft_seconds") + r.stats.at("fallback_seconds"), r.stats.at("seconds")) << stat;
 
     const VolumeResult again = mesh_aft_delaunay(s, o, capped);
     expect_certified(s, again, stat);
     EXPECT_EQ(again.stats.at("aft_runs"), 2) << stat;
+    // The whole domain (failed), then the rerun's leftover: none, so no attempt.
+    EXPECT_EQ(again.stats.at("fallback_attempts"), 1) << stat;
+    EXPECT_GT(again.stats.at("fallback_seconds"), 0) << stat;
+    EXPECT_LE(again.stats.at("aft_seconds") + again.stats.at("fallback_seconds"), again.stats.at("seconds")) << stat;
     EXPECT_EQ(again.stats.at(stat), 0) << stat;
     EXPECT_TRUE(again.mesh.tets == plain.mesh.tets) << stat;
   }
@@ -383,6 +389,9 @@ TEST(AftDelaunay, NothingLeftNothingAdded) {
   const VolumeResult r = mesh_aft_delaunay(s, AftOptions{});
   EXPECT_EQ(r.mesh.tets, aft.mesh.tets);
   EXPECT_EQ(r.stats.at("delaunay_tets"), 0);
+  EXPECT_EQ(r.stats.at("fallback_attempts"), 0);
+  EXPECT_EQ(r.stats.at("fallback_seconds"), 0);
+  EXPECT_GT(r.stats.at("aft_seconds"), 0);
 }
 
 }  // namespace

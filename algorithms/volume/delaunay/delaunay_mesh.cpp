@@ -231,11 +231,27 @@ void grow_cavity(const TetMesh& mesh, const Front& leftover, int layers, std::ve
 /// attempt keeps the surface (or, with split_surface, refines it). `whole`: whether the whole
 /// domain (the Delaunay method alone) is among the attempts, or the only one.
 enum class Whole { Also, Only, Not };
+/// Where mesh_aft_delaunay's time went, over all its AFT runs and fallback attempts (the kept
+/// attempt's own counters are the delaunay_* stats; this adds those of the discarded ones).
+struct FallbackLog {
+  double aft_seconds = 0;       ///< every AFT run
+  int attempts = 0;             ///< the Delaunay method's runs, kept or not
+  double attempt_seconds = 0;   ///< their time
+  void write(std::map<std::string, double>& stats) const {
+    stats["aft_seconds"] = aft_seconds;
+    stats["fallback_attempts"] = attempts;
+    stats["fallback_seconds"] = attempt_seconds;
+  }
+};
 VolumeResult fall_back(const TriangleSoup& surface, VolumeResult r, const DelaunayMeshOptions& delaunay,
-                       std::chrono::steady_clock::time_point t0, Whole whole_attempt) {
+                       std::chrono::steady_clock::time_point t0, Whole whole_attempt, FallbackLog& log) {
   r.stats["delaunay_tets"] = 0;
   r.stats["delaunay_layers"] = 0;
-  if (r.leftover.triangles.empty()) return r;
+  if (r.leftover.triangles.empty()) {
+    log.write(r.stats);
+    r.stats["seconds"] = seconds_since(t0);
+    return r;
+  }
   // The Delaunay method on the leftover; where it cannot keep the cavity's surface (thin,
   // badly shaped cavities), on the cavity grown by layers of the AFT's tets around it.
   // A valid cavity mesh whose worst tet is below accept_quality is kept as a candidate while
@@ -288,9 +304,13 @@ VolumeResult fall_back(const TriangleSoup& surface, VolumeResult r, const Delaun
       o.max_steiner = 5 * used.size() + 1000;
     }
     VolumeResult d;
+    const auto ta = std::chrono::steady_clock::now();
+    ++log.attempts;
     try {
       d = mesh_delaunay(cavity, o);
+      log.attempt_seconds += seconds_since(ta);
     } catch (const std::runtime_error& e) {
+      log.attempt_seconds += seconds_since(ta);
       why = e.what();
       continue;
     }
@@ -351,10 +371,12 @@ VolumeResult fall_back(const TriangleSoup& surface, VolumeResult r, const Delaun
     if (best_q >= delaunay.accept_quality || (whole_first && whole)) break;
   }
   if (best_q >= -0.5) {
+    log.write(best.stats);
     best.stats["seconds"] = seconds_since(t0);
     return best;
   }
   if (split_left < INFINITY) {
+    log.write(split.stats);
     split.stats["seconds"] = seconds_since(t0);
     return split;
   }
@@ -369,7 +391,9 @@ VolumeResult fall_back(const TriangleSoup& surface, VolumeResult r, const Delaun
 VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& aft,
                                const DelaunayMeshOptions& delaunay) {
   const auto t0 = std::chrono::steady_clock::now();
+  FallbackLog log;
   VolumeResult r = mesh_aft(surface, aft);
+  log.aft_seconds = seconds_since(t0);
   auto stat = [&](const char* k) { return r.stats.count(k) && r.stats.at(k) > 0; };
   // The AFT stopped early, at a repair cycle's cascade (AftOptions::max_repair_growth) or
   // testing far more than advancing (early_max_tests_per_step), where it would have gone on to
@@ -381,16 +405,19 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
   // meshes the front of its cascade). The whole domain is not tried again: the same input, the
   // same failure.
   const bool early = stat("repair_cascade") || stat("early_test_rate");
-  if (!early && !stat("strict_cycles_skipped")) return fall_back(surface, std::move(r), delaunay, t0, Whole::Also);
+  if (!early && !stat("strict_cycles_skipped")) return fall_back(surface, std::move(r), delaunay, t0, Whole::Also, log);
   try {
-    return fall_back(surface, std::move(r), delaunay, t0, early ? Whole::Only : Whole::Also);
+    return fall_back(surface, std::move(r), delaunay, t0, early ? Whole::Only : Whole::Also, log);
   } catch (const std::runtime_error&) {
   }
   AftOptions again = aft;
   again.max_repair_growth = 0;
   again.early_max_tests_per_step = 0;
   again.skip_stalled_strict = false;
-  VolumeResult out = fall_back(surface, mesh_aft(surface, again), delaunay, t0, Whole::Not);
+  const auto t1 = std::chrono::steady_clock::now();
+  VolumeResult second = mesh_aft(surface, again);
+  log.aft_seconds += seconds_since(t1);
+  VolumeResult out = fall_back(surface, std::move(second), delaunay, t0, Whole::Not, log);
   out.stats["aft_runs"] = 2;
   return out;
 }

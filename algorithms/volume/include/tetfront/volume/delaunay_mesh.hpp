@@ -106,7 +106,9 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
 /// surface and passes the certificate; otherwise the cavity grown by a layer of the AFT's tets is
 /// tried (up to max_layers), then the whole domain (first, when the AFT stopped over its work
 /// budget), then std::runtime_error (or, with split_surface, the valid mesh
-/// with Steiner points left on the surface). Statistics: the AFT's, plus delaunay_*.
+/// with Steiner points left on the surface). Statistics: the AFT's, the kept attempt's as
+/// delaunay_*, and where the time went over every attempt: aft_seconds (all AFT runs),
+/// fallback_attempts and fallback_seconds (the Delaunay method's runs, kept or discarded).
 VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& aft,
                                const DelaunayMeshOptions& delaunay = {});
 
