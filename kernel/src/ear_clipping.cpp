@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tetfront/kernel/intersection.hpp"
 #include "tetfront/kernel/predicates.hpp"
 
 namespace tetfront {
@@ -18,12 +19,17 @@ double smallest_angle(const Point2& a, const Point2& b, const Point2& c) {
   return m;
 }
 
+namespace {
+/// +1 when abc turns the polygon's way (`sense`), -1 the other way, 0 when collinear (exact).
+int turn_of(std::span<const Point2> p, Sign sense, std::size_t a, std::size_t b, std::size_t c) {
+  const Sign t = orient2d(p[a], p[b], p[c]);
+  return t == Sign::Zero ? 0 : t == sense ? 1 : -1;
+}
+}  // namespace
+
 bool ear_clip(std::span<const Point2> p, Sign sense, std::vector<std::array<std::uint32_t, 3>>& out) {
   if (p.size() < 3) return false;
-  auto turn = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-    const Sign t = orient2d(p[a], p[b], p[c]);
-    return t == Sign::Zero ? 0 : t == sense ? 1 : -1;
-  };
+  auto turn = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) { return turn_of(p, sense, a, b, c); };
   auto min_angle = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
     return smallest_angle(p[a], p[b], p[c]);
   };
@@ -67,22 +73,10 @@ bool triangulate_best(std::span<const Point2> p, Sign sense, std::vector<std::ar
     out.insert(out.end(), cut.begin(), cut.end());
     return true;
   }
-  // +1: turned the polygon's way, -1: the other way, 0: collinear.
-  auto turn = [&](std::size_t a, std::size_t b, std::size_t c) {
-    const Sign t = orient2d(p[a], p[b], p[c]);
-    return t == Sign::Zero ? 0 : t == sense ? 1 : -1;
-  };
-  // Whether c, collinear with ab, lies on the closed segment ab.
-  auto on_segment = [&](std::size_t a, std::size_t b, std::size_t c) {
-    return std::min(p[a].x, p[b].x) <= p[c].x && p[c].x <= std::max(p[a].x, p[b].x) &&
-           std::min(p[a].y, p[b].y) <= p[c].y && p[c].y <= std::max(p[a].y, p[b].y);
-  };
-  // Whether the closed segments ab and cd meet.
+  auto turn = [&](std::size_t a, std::size_t b, std::size_t c) { return turn_of(p, sense, a, b, c); };
+  // Whether the closed segments ab and cd meet (the kernel's exact test).
   auto meet = [&](std::size_t a, std::size_t b, std::size_t c, std::size_t d) {
-    const int o1 = turn(a, b, c), o2 = turn(a, b, d), o3 = turn(c, d, a), o4 = turn(c, d, b);
-    if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-    return (o1 == 0 && on_segment(a, b, c)) || (o2 == 0 && on_segment(a, b, d)) ||
-           (o3 == 0 && on_segment(c, d, a)) || (o4 == 0 && on_segment(c, d, b));
+    return intersect_detail::segments_2d<Exact>(p[a], p[b], p[c], p[d]).certain();
   };
   auto prev = [&](std::size_t i) { return (i + n - 1) % n; };
   auto next = [&](std::size_t i) { return (i + 1) % n; };
