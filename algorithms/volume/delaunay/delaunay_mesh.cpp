@@ -89,12 +89,10 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
   for (u32 v : global) pts.push_back(surface.points[v]);
 
   std::optional<Recovery> rec_once;
-  bool onto_edges = options.onto_edges_after == 0;
   try {
     rec_once.emplace(pts, faces, options);
     rec_once->recover();
   } catch (const delaunay_detail::FacePointsOnEdges&) {
-    onto_edges = true;
     rec_once.emplace(pts, faces, options, true);
     rec_once->recover();
   }
@@ -162,7 +160,7 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
   s["steiner_stars_smoothed"] = double(conf.smoothed);
   s["layered_faces"] = double(rec.layered_faces());
   s["recovery_rounds"] = double(rec.rounds());
-  s["recovery_onto_edges"] = onto_edges ? 1 : 0;
+  s["recovery_onto_edges"] = rec.onto_edges() ? 1 : 0;
   s["refinement_points"] = double(refined);
   s["conformity_failed_fan"] = double(conf.failures.fan);
   s["conformity_failed_polygon"] = double(conf.failures.polygon);

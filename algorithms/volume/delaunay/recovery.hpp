@@ -70,6 +70,7 @@ class Recovery {
     max_rounds_ = o.max_rounds;
     face_point_limit_ = o.onto_edges_after;
     onto_edges_ = onto_edges || o.onto_edges_after == 0;
+    face_points_.assign(faces.size(), 0);
     kind_.assign(pts.size(), Kind::Input);
     owner_.assign(pts.size(), kNone);
     vertex_faces_.resize(pts.size());
@@ -207,6 +208,8 @@ class Recovery {
   std::size_t layered_faces() const { return layered_faces_; }
   int rounds() const { return rounds_; }
   u32 max_face_points() const { return max_face_points_; }
+  /// Whether face points nearly on a subsegment go onto it (see the constructor).
+  bool onto_edges() const { return onto_edges_; }
   const std::vector<std::array<u32, 3>>& faces() const { return faces_; }
 
  private:
@@ -464,10 +467,6 @@ class Recovery {
     }
     std::vector<Point3> inserts;
     std::vector<u32> owners;
-    struct EdgeSplit {
-      u32 edge;
-      double t;
-    };
     std::vector<EdgeSplit> edge_splits;
     for (u32 g : uncovered) {
       Point3 p;
@@ -483,16 +482,15 @@ class Recovery {
       // onto_subsegment()). The centroid does not: there no edge crosses g, and the subsegment's
       // split may leave it so, the same centroid asked for again.
       if (crossing && onto_edges_) {
-        const auto [e, t] = onto_subsegment(g, p);
-        if (e != kNone) {
-          edge_splits.push_back({e, t});
+        const EdgeSplit on = onto_subsegment(g, p);
+        if (on.edge != kNone) {
+          edge_splits.push_back(on);
           continue;
         }
       }
       inserts.push_back(p);
       owners.push_back(g);
     }
-    if (face_points_.size() < faces_.size()) face_points_.resize(faces_.size(), 0);
     for (std::size_t i = 0; i < inserts.size(); ++i) {
       add_steiner(inserts[i], Kind::OnFace, owners[i]);
       max_face_points_ = std::max(max_face_points_, ++face_points_[owners[i]]);
@@ -504,19 +502,13 @@ class Recovery {
       if (onto_edges_) throw std::runtime_error("Delaunay method: geometry recovery gave up (" + what + " both ways)");
       throw FacePointsOnEdges("Delaunay method: " + what);
     }
-    // Each split once (two faces on an edge may ask for the same), and one per subsegment.
+    // One split per subsegment (two faces on an edge may ask for it): the first along it.
     std::sort(edge_splits.begin(), edge_splits.end(), [](const EdgeSplit& a, const EdgeSplit& b) {
-      return std::tie(a.edge, a.t) < std::tie(b.edge, b.t);
+      return std::tie(a.edge, a.t0, a.t) < std::tie(b.edge, b.t0, b.t);
     });
     for (std::size_t i = 0; i < edge_splits.size(); ++i) {
       const EdgeSplit& s = edge_splits[i];
-      if (i > 0 && edge_splits[i - 1].edge == s.edge) {
-        const auto& pts = edge_points_[s.edge];
-        // The subsegment that holds s.t: skip if the previous split was made in it.
-        const auto it = std::upper_bound(pts.begin(), pts.end(), std::make_pair(s.t, 0u),
-                                         [](const auto& x, const auto& y) { return x.first < y.first; });
-        if (it != pts.begin() && std::prev(it)->first == edge_splits[i - 1].t) continue;
-      }
+      if (i > 0 && edge_splits[i - 1].edge == s.edge && edge_splits[i - 1].t0 == s.t0) continue;
       split_edge(s.edge, s.t);
     }
     return true;
@@ -524,22 +516,26 @@ class Recovery {
 
   /// Where a Steiner point p for input face g lies nearly on one of g's subsegments (within
   /// 1e-3 of its length of its line, and inside the ball on its diameter): that edge and p's
-  /// projection on it, else (kNone, NaN). On a thin face, whose points all lie next to its long
+  /// projection on it, else edge kNone. On a thin face, whose points all lie next to its long
   /// edge, a face point there puts the edge's subsegment out of the triangulation, that split
   /// puts an edge across the face again right beside it, and so on: mpi.off's whole domain ran
   /// 1000 rounds of one or two points each, converging on one spot of an edge. Put on the edge,
   /// the point splits the subsegment where the crossing was.
-  std::pair<u32, double> onto_subsegment(u32 g, const Point3& p) const {
+  struct EdgeSplit {
+    u32 edge;
+    double t0, t;  // the subsegment's start on the edge, the split's
+  };
+  EdgeSplit onto_subsegment(u32 g, const Point3& p) const {
     const auto& P = dt_.points();
     for (u32 e : face_edges_[g]) {
       const auto& pts = edge_points_[e];
       for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
         if (!(angle_cos(P[pts[i].second], p, P[pts[i + 1].second]) < 0)) continue;
         const double t = split_at(e, pts[i].first, pts[i + 1].first, p, true, true);
-        if (!std::isnan(t)) return {e, t};
+        if (!std::isnan(t)) return {e, pts[i].first, t};
       }
     }
-    return {kNone, NAN};
+    return {kNone, NAN, NAN};
   }
 
   /// The faces on g make a disk bounded by g's subsegments: each subsegment in one of them,
