@@ -19,7 +19,7 @@ add_library(tetfront_volume
 add_library(tetfront::volume ALIAS tetfront_volume)
 target_include_directories(tetfront_volume PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tetfront_volume PUBLIC tetfront_mesh tetfront_improve
-                      PRIVATE CGAL::CGAL ${CMAKE_DL_LIBS})
+                      PRIVATE CGAL::CGAL Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_options(tetfront_volume PRIVATE -Wall -Wextra)
 
 # Gmsh and Netgen in a plugin loaded on first use (compare/peers.hpp): linked into the programs,

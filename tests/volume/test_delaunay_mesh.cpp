@@ -8,9 +8,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
+#include <exception>
 #include <string>
+#include <thread>
+#include <type_traits>
+#include <vector>
 
 #include "support/meshes.hpp"
+#include "tetfront/kernel/cancel.hpp"
 #include "tetfront/mesh/certificate.hpp"
 #include "tetfront/mesh/io.hpp"
 #include "tetfront/surface/builtin.hpp"
@@ -343,8 +350,17 @@ TEST(AftDelaunay, OverBudgetTriesTheWholeDomainFirst) {
 // recovery is capped at one round, too few for the box's edges), the AFT runs again without
 // either rule and the fallback takes what that leaves (here nothing: the same mesh as with both
 // rules off).
+// With whole_in_parallel (the default) the whole domain's attempt runs on a second thread
+// beside the AFT: the same meshes, whether it is taken (and its time overlaps the AFT's) or fails.
 TEST(AftDelaunay, AnAftStoppedEarlyTriesTheWholeDomainThenTheAftAgain) {
   const TriangleSoup s = make_box(8);
+  const bool two_cores = std::thread::hardware_concurrency() > 1;
+  // The time accounted to the AFT and the attempts fits in the run's: side by side, each alone.
+  auto times_fit = [](const VolumeResult& r) {
+    const double aft = r.stats.at("aft_seconds"), fallback = r.stats.at("fallback_seconds");
+    return r.stats.count("whole_in_parallel") ? std::max(aft, fallback) <= r.stats.at("seconds")
+                                              : aft + fallback <= r.stats.at("seconds");
+  };
   AftOptions off;
   off.size.k = 1.2;
   off.max_repair_growth = 0;
@@ -360,26 +376,74 @@ TEST(AftDelaunay, AnAftStoppedEarlyTriesTheWholeDomainThenTheAftAgain) {
   EXPECT_THROW(mesh_delaunay(s, capped), std::runtime_error);
   const VolumeResult plain = mesh_aft_delaunay(s, off, capped);
   expect_certified(s, plain, "both rules off");
-  for (const auto& [o, stat] : {std::pair{cascade, "repair_cascade"}, std::pair{testing, "early_test_rate"}}) {
-    const VolumeResult r = mesh_aft_delaunay(s, o);
-    expect_certified(s, r, stat);
-    EXPECT_EQ(r.stats.at(stat), 1) << stat;
-    EXPECT_EQ(r.stats.at("delaunay_layers"), 1 << 30) << stat;  // the whole domain
-    EXPECT_TRUE(r.mesh.tets == mesh_delaunay(s).mesh.tets) << stat;
-    EXPECT_EQ(r.stats.count("aft_runs"), 0u) << stat;
-    EXPECT_EQ(r.stats.at("fallback_attempts"), 1) << stat;
-    EXPECT_LE(r.stats.at("aft_seconds") + r.stats.at("fallback_seconds"), r.stats.at("seconds")) << stat;
+  const std::vector<Point3> whole_points = mesh_delaunay(s).mesh.points;
+  for (const bool parallel : {true, false})
+    for (const auto& [o, rule] : {std::pair{cascade, "repair_cascade"}, std::pair{testing, "early_test_rate"}}) {
+      const std::string stat = rule;
+      const std::string what = stat + (parallel ? ", whole domain in parallel" : ", in turn");
+      DelaunayMeshOptions d, d_capped = capped;
+      d.whole_in_parallel = d_capped.whole_in_parallel = parallel;
+      const VolumeResult r = mesh_aft_delaunay(s, o, d);
+      expect_certified(s, r, what.c_str());
+      EXPECT_EQ(r.stats.at(stat), 1) << what;
+      EXPECT_EQ(r.stats.at("delaunay_layers"), 1 << 30) << what;  // the whole domain
+      EXPECT_TRUE(r.mesh.tets == mesh_delaunay(s).mesh.tets) << what;
+      EXPECT_TRUE(r.mesh.points == whole_points) << what;
+      EXPECT_EQ(r.stats.count("aft_runs"), 0u) << what;
+      EXPECT_EQ(r.stats.at("fallback_attempts"), 1) << what;
+      EXPECT_EQ(r.stats.count("whole_in_parallel"), parallel && two_cores ? 1u : 0u) << what;
+      EXPECT_TRUE(times_fit(r)) << what;
 
-    const VolumeResult again = mesh_aft_delaunay(s, o, capped);
-    expect_certified(s, again, stat);
-    EXPECT_EQ(again.stats.at("aft_runs"), 2) << stat;
-    // The whole domain (failed), then the rerun's leftover: none, so no attempt.
-    EXPECT_EQ(again.stats.at("fallback_attempts"), 1) << stat;
-    EXPECT_GT(again.stats.at("fallback_seconds"), 0) << stat;
-    EXPECT_LE(again.stats.at("aft_seconds") + again.stats.at("fallback_seconds"), again.stats.at("seconds")) << stat;
-    EXPECT_EQ(again.stats.at(stat), 0) << stat;
-    EXPECT_TRUE(again.mesh.tets == plain.mesh.tets) << stat;
-  }
+      const VolumeResult again = mesh_aft_delaunay(s, o, d_capped);
+      expect_certified(s, again, what.c_str());
+      EXPECT_EQ(again.stats.at("aft_runs"), 2) << what;
+      // The whole domain (failed), then the rerun's leftover: none, so no attempt.
+      EXPECT_EQ(again.stats.at("fallback_attempts"), 1) << what;
+      EXPECT_GT(again.stats.at("fallback_seconds"), 0) << what;
+      EXPECT_EQ(again.stats.count("whole_in_parallel"), parallel && two_cores ? 1u : 0u) << what;
+      EXPECT_TRUE(times_fit(again)) << what;
+      EXPECT_EQ(again.stats.at(stat), 0) << what;
+      EXPECT_TRUE(again.mesh.tets == plain.mesh.tets) << what;
+    }
+}
+
+// The whole domain's attempt, started beside the AFT, is cancelled where the AFT leaves nothing
+// (or a cavity's attempt is kept): no trace of it in the result.
+TEST(AftDelaunay, AWholeDomainNotNeededIsCancelled) {
+  const TriangleSoup s = make_box(8);
+  DelaunayMeshOptions in_turn;
+  in_turn.whole_in_parallel = false;
+  const VolumeResult a = mesh_aft_delaunay(s, AftOptions{}), b = mesh_aft_delaunay(s, AftOptions{}, in_turn);
+  expect_certified(s, a, "parallel");
+  EXPECT_TRUE(a.mesh.tets == b.mesh.tets);
+  EXPECT_TRUE(a.mesh.points == b.mesh.points);
+  EXPECT_EQ(a.stats.count("whole_in_parallel"), 0u);
+  EXPECT_EQ(a.stats.at("fallback_attempts"), b.stats.at("fallback_attempts"));
+}
+
+// Cancellation: a thread holding a CancelScope on a set flag stops the Delaunay method with
+// Cancelled, which is no std::exception (so the method's own handlers do not take it for a
+// failed step); the flag clear, or on a thread without a scope, the method runs as ever.
+static_assert(!std::is_base_of_v<std::exception, Cancelled>);
+TEST(Cancel, ASetFlagStopsTheDelaunayMethod) {
+  const TriangleSoup s = make_box(8);
+  const VolumeResult alone = mesh_delaunay(s);
+  std::atomic<bool> flag{false};
+  bool cancelled = false, same = false;
+  std::thread([&] {
+    const CancelScope scope(flag);
+    same = mesh_delaunay(s).mesh.tets == alone.mesh.tets;  // clear: runs to the end
+    flag = true;
+    try {
+      mesh_delaunay(s);
+    } catch (const Cancelled&) {
+      cancelled = true;
+    }
+  }).join();
+  EXPECT_TRUE(same);
+  EXPECT_TRUE(cancelled);
+  EXPECT_NO_THROW(throw_if_cancelled());  // this thread has no scope
+  EXPECT_TRUE(mesh_delaunay(s).mesh.tets == alone.mesh.tets);
 }
 
 TEST(AftDelaunay, NothingLeftNothingAdded) {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "tetfront/kernel/measures.hpp"
+#include "tetfront/kernel/cancel.hpp"
 #include "tetfront/kernel/predicates.hpp"
 #include "tetfront/mesh/face_key.hpp"
 
@@ -67,6 +68,7 @@ class Improver {
       if (first && pass == 0) st.bad_before = bad.size();
       std::size_t changed = 0;
       for (const auto& [q, t] : bad) {
+        throw_if_cancelled();
         if (!alive_[t] || !(q_[t] < target)) continue;
         // A tet tried before, with nothing on its vertices changed since, fails again.
         const Tet& x = T_[t];

@@ -124,6 +124,7 @@ DelaunayMeshOptions delaunay_options(const Params& p) {
   o.improve_collapse_first = non_negative(p, "improve_collapse_first", o.improve_collapse_first);
   o.split_surface = p.get_bool("split_surface", o.split_surface);
   o.whole_first_over_budget = p.get_bool("whole_first_over_budget", o.whole_first_over_budget);
+  o.whole_in_parallel = p.get_bool("whole_in_parallel", o.whole_in_parallel);
   return o;
 }
 

@@ -8,6 +8,7 @@
 #include <unordered_set>
 #include <utility>
 
+#include "tetfront/kernel/cancel.hpp"
 #include "tetfront/kernel/ear_clipping.hpp"
 #include "tetfront/kernel/measures.hpp"
 #include "tetfront/kernel/predicates.hpp"
@@ -204,6 +205,7 @@ class Conformity {
   };
 
   bool remove_from_boundary(u32 v) {
+    throw_if_cancelled();
     // The tets on v in face-connected wedges.
     std::vector<u32> star;
     for (u32 t : vertex_tets_[v])

@@ -3,11 +3,15 @@
 #include "tetfront/volume/delaunay_mesh.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <exception>
 #include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <system_error>
+#include <thread>
 #include <tuple>
 #include <unordered_map>
 #include <vector>
@@ -15,6 +19,7 @@
 #include "conformity.hpp"
 #include "recovery.hpp"
 #include "tetfront/improve/improve.hpp"
+#include "tetfront/kernel/cancel.hpp"
 #include "tetfront/mesh/certificate.hpp"
 #include "tetfront/mesh/face_key.hpp"
 #include "tetfront/mesh/tet_mesh.hpp"
@@ -235,14 +240,62 @@ struct FallbackLog {
   double aft_seconds = 0;       ///< every AFT run
   int attempts = 0;             ///< the Delaunay method's runs, kept or not
   double attempt_seconds = 0;   ///< their time
+  bool whole_in_parallel = false;  ///< the whole domain's attempt was taken from the second thread
   void write(std::map<std::string, double>& stats) const {
     stats["aft_seconds"] = aft_seconds;
+    if (whole_in_parallel) stats["whole_in_parallel"] = 1;
     stats["fallback_attempts"] = attempts;
     stats["fallback_seconds"] = attempt_seconds;
   }
 };
+/// The whole domain's attempt, the Delaunay method on the input surface as fall_back makes it,
+/// on a thread of its own from the start of mesh_aft_delaunay (whole_in_parallel). take() waits
+/// for it and hands back what the attempt made in turn gives: its mesh or its exception (the
+/// method is deterministic and keeps no state between calls; its counters are thread-local).
+/// Where it is not taken, the destructor cancels it (throw_if_cancelled in the method's loops)
+/// and waits for the thread.
+class WholeInParallel {
+ public:
+  WholeInParallel(const TriangleSoup& surface, const DelaunayMeshOptions& o)
+      : thread_([this, &surface, o] { run(surface, o); }) {}
+  ~WholeInParallel() {
+    cancel_.store(true, std::memory_order_relaxed);
+    if (thread_.joinable()) thread_.join();
+  }
+  WholeInParallel(const WholeInParallel&) = delete;
+  WholeInParallel& operator=(const WholeInParallel&) = delete;
+
+  bool available() const { return thread_.joinable(); }
+  /// The attempt's result (once: then available() is false); `seconds` its own run time.
+  VolumeResult take(double& seconds) {
+    thread_.join();
+    seconds = seconds_;
+    if (error_) std::rethrow_exception(error_);
+    return std::move(result_);
+  }
+
+ private:
+  void run(const TriangleSoup& surface, const DelaunayMeshOptions& o) {
+    const CancelScope scope(cancel_);
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      result_ = mesh_delaunay(surface, o);
+    } catch (const Cancelled&) {
+    } catch (...) {
+      error_ = std::current_exception();
+    }
+    seconds_ = seconds_since(t0);
+  }
+  std::atomic<bool> cancel_{false};
+  VolumeResult result_;
+  std::exception_ptr error_;
+  double seconds_ = 0;
+  std::thread thread_;  // last: the members above exist before the thread starts
+};
+
 VolumeResult fall_back(const TriangleSoup& surface, VolumeResult r, const DelaunayMeshOptions& delaunay,
-                       std::chrono::steady_clock::time_point t0, Whole whole_attempt, FallbackLog& log) {
+                       std::chrono::steady_clock::time_point t0, Whole whole_attempt, FallbackLog& log,
+                       WholeInParallel* parallel = nullptr) {
   r.stats["delaunay_tets"] = 0;
   r.stats["delaunay_layers"] = 0;
   if (r.leftover.triangles.empty()) {
@@ -304,11 +357,15 @@ VolumeResult fall_back(const TriangleSoup& surface, VolumeResult r, const Delaun
     VolumeResult d;
     const auto ta = std::chrono::steady_clock::now();
     ++log.attempts;
+    // The whole domain's attempt may be running beside the AFT already: its time is its own run's.
+    const bool from_thread = whole && parallel != nullptr && parallel->available();
+    double thread_seconds = 0;
+    if (from_thread) log.whole_in_parallel = true;
     try {
-      d = mesh_delaunay(cavity, o);
-      log.attempt_seconds += seconds_since(ta);
+      d = from_thread ? parallel->take(thread_seconds) : mesh_delaunay(cavity, o);
+      log.attempt_seconds += from_thread ? thread_seconds : seconds_since(ta);
     } catch (const std::runtime_error& e) {
-      log.attempt_seconds += seconds_since(ta);
+      log.attempt_seconds += from_thread ? thread_seconds : seconds_since(ta);
       why = e.what();
       continue;
     }
@@ -390,6 +447,23 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
                                const DelaunayMeshOptions& delaunay) {
   const auto t0 = std::chrono::steady_clock::now();
   FallbackLog log;
+  // Every path below may come to the whole domain's attempt (the AFT's first fallback): on a
+  // second core it starts now.
+  std::optional<WholeInParallel> parallel;
+  if (delaunay.whole_in_parallel && std::thread::hardware_concurrency() > 1) {
+    try {
+      parallel.emplace(surface, delaunay);
+    } catch (const std::system_error&) {  // no thread to be had: the attempt is made in turn
+      parallel.reset();
+    }
+  }
+  WholeInParallel* whole = parallel ? &*parallel : nullptr;
+  // The run's time includes the wait for a whole domain's attempt that was not taken to stop.
+  auto done = [&](VolumeResult out) {
+    parallel.reset();
+    out.stats["seconds"] = seconds_since(t0);
+    return out;
+  };
   VolumeResult r = mesh_aft(surface, aft);
   log.aft_seconds = seconds_since(t0);
   auto stat = [&](const char* k) { return r.stats.count(k) && r.stats.at(k) > 0; };
@@ -403,11 +477,13 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
   // meshes the front of its cascade). The whole domain is not tried again: the same input, the
   // same failure.
   const bool early = stat("repair_cascade") || stat("early_test_rate");
-  if (!early && !stat("strict_cycles_skipped")) return fall_back(surface, std::move(r), delaunay, t0, Whole::Also, log);
+  if (!early && !stat("strict_cycles_skipped"))
+    return done(fall_back(surface, std::move(r), delaunay, t0, Whole::Also, log, whole));
   try {
-    return fall_back(surface, std::move(r), delaunay, t0, early ? Whole::Only : Whole::Also, log);
+    return done(fall_back(surface, std::move(r), delaunay, t0, early ? Whole::Only : Whole::Also, log, whole));
   } catch (const std::runtime_error&) {
   }
+  parallel.reset();  // not needed again (cancelled, where it was not taken)
   AftOptions again = aft;
   again.max_repair_growth = 0;
   again.early_max_tests_per_step = 0;

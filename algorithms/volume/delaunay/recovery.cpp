@@ -99,6 +99,7 @@ std::size_t Recovery::refine(double q_bad, std::size_t max_points) {
   }
   std::size_t added = 0;
   for (std::size_t i = 0; i < queue.size() && added < max_points; ++i) {
+    throw_if_cancelled();
     const auto [c, was] = queue[i];
     if (!dt_.alive(c) || cells[c].v != was) continue;  // replaced since
     const auto& P = dt_.points();

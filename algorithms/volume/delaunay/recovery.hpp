@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "tetfront/kernel/construction.hpp"
+#include "tetfront/kernel/cancel.hpp"
 #include "tetfront/kernel/intersection.hpp"
 #include "tetfront/kernel/predicates.hpp"
 #include "tetfront/mesh/face_key.hpp"
@@ -104,6 +105,7 @@ class Recovery {
   /// triangulation edges and faces.
   void recover() {
     for (int round = 0;; ++round, ++rounds_) {
+      throw_if_cancelled();
       if (round >= max_rounds_)
         throw std::runtime_error("Delaunay method: geometry recovery did not finish in " +
                                  std::to_string(max_rounds_) + " rounds");

@@ -86,6 +86,13 @@ struct DelaunayMeshOptions {
   /// tests on without advancing), the whole domain is tried first, and kept if it keeps the
   /// surface.
   bool whole_first_over_budget = true;
+  /// aft+delaunay: the whole domain's attempt is made on a second thread from the start, beside
+  /// the AFT, and taken where the attempts' order (above) comes to it; cancelled where it does
+  /// not (the AFT closes the front, or a cavity's attempt is kept). The result is the one made
+  /// in turn, bit for bit; the time where the whole domain is kept is the larger of the AFT's
+  /// and its, not their sum (lever.stl: 1.25 -> 0.7 s). Off, or on one core, the attempt is made
+  /// in turn.
+  bool whole_in_parallel = true;
 };
 
 /// Recovery's default cap on Steiner points for n surface vertices: 200 n + 10^4, but not above
@@ -108,7 +115,10 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
 /// budget), then std::runtime_error (or, with split_surface, the valid mesh
 /// with Steiner points left on the surface). Statistics: the AFT's, the kept attempt's as
 /// delaunay_*, and where the time went over every attempt: aft_seconds (all AFT runs),
-/// fallback_attempts and fallback_seconds (the Delaunay method's runs, kept or discarded).
+/// fallback_attempts and fallback_seconds (the Delaunay method's runs, kept or discarded, each
+/// its own run time), and whole_in_parallel = 1 where the whole domain's attempt was taken from
+/// the thread that made it beside the AFT (DelaunayMeshOptions::whole_in_parallel; the times then
+/// overlap, and the sum may exceed `seconds`).
 VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& aft,
                                const DelaunayMeshOptions& delaunay = {});
 
