@@ -422,5 +422,38 @@ TEST(Aft, WorkBudgetStopsATestingOrGrowingFrontEarly) {
   EXPECT_EQ(mesh(s, grow).r.stats.at("over_budget"), 0);
 }
 
+// Repairs that keep failing: no cycle starts once the cycles before it have taken out more than
+// max_removed_per_face * N_F + removed_slack tets. Below that the run is the same as without
+// the rule.
+TEST(Aft, WorkBudgetEndsRepairsThatTakeOutTooManyTets) {
+  const TriangleSoup s = make_box(8);
+  AftOptions o;
+  o.size.k = 1.2;  // the structured box leaves a front to the repairs
+  o.max_removed_per_face = 0;
+  const Outcome free = mesh(s, o);
+  const double removed = free.r.stats.at("tets_removed"), repairs = free.r.stats.at("repairs");
+  ASSERT_GE(repairs, 2) << "the test needs a run with two repair cycles or more";
+  ASSERT_GT(removed, 0);
+  EXPECT_EQ(free.r.stats.at("repair_removals"), 0);
+
+  AftOptions one = o;  // any tet taken out ends the repairs: one cycle only
+  one.max_removed_per_face = 1e-9;
+  one.removed_slack = 0;
+  const Outcome x = mesh(s, one);
+  EXPECT_TRUE(x.c.valid) << first_problem(x.c);
+  EXPECT_EQ(x.r.stats.at("repairs"), 1);
+  EXPECT_EQ(x.r.stats.at("over_budget"), 1);
+  EXPECT_EQ(x.r.stats.at("repair_removals"), 1);
+  EXPECT_LT(x.r.stats.at("tets_removed"), removed);
+
+  AftOptions enough = o;  // the whole run's removals are within the budget
+  enough.max_removed_per_face = 1e-9;
+  enough.removed_slack = removed;
+  const Outcome y = mesh(s, enough);
+  EXPECT_EQ(y.r.stats.at("repair_removals"), 0);
+  EXPECT_EQ(y.r.stats.at("over_budget"), free.r.stats.at("over_budget"));
+  EXPECT_TRUE(y.r.mesh.tets == free.r.mesh.tets);
+}
+
 }  // namespace
 }  // namespace tetfront

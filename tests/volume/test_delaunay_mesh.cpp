@@ -344,12 +344,12 @@ TEST(AftDelaunay, OverBudgetTriesTheWholeDomainFirst) {
   EXPECT_EQ(r.mesh.tets.size(), mesh_delaunay(s).mesh.tets.size());
 }
 
-// An AFT stopped early, by a cascade in its repairs (AftOptions::max_repair_growth) or by testing
-// far more than it advances (early_max_tests_per_step): the whole domain is the first attempt,
-// and kept when it keeps the surface (the Delaunay method's own mesh). Where it fails (here
-// recovery is capped at one round, too few for the box's edges), the AFT runs again without
-// either rule and the fallback takes what that leaves (here nothing: the same mesh as with both
-// rules off).
+// An AFT stopped early, by a cascade in its repairs (AftOptions::max_repair_growth), by testing
+// far more than it advances (early_max_tests_per_step) or by repairs that took out too many tets
+// (max_removed_per_face): the whole domain is the first attempt, and kept when it keeps the
+// surface (the Delaunay method's own mesh). Where it fails (here recovery is capped at one
+// round, too few for the box's edges), the AFT runs again without these rules and the fallback
+// takes what that leaves (here nothing: the same mesh as with the rules off).
 // With whole_in_parallel (the default) the whole domain's attempt runs on a second thread
 // beside the AFT: the same meshes, whether it is taken (and its time overlaps the AFT's) or fails.
 TEST(AftDelaunay, AnAftStoppedEarlyTriesTheWholeDomainThenTheAftAgain) {
@@ -365,12 +365,16 @@ TEST(AftDelaunay, AnAftStoppedEarlyTriesTheWholeDomainThenTheAftAgain) {
   off.size.k = 1.2;
   off.max_repair_growth = 0;
   off.early_max_tests_per_step = 0;
+  off.max_removed_per_face = 0;
   AftOptions cascade = off;
   cascade.max_repair_growth = 1;
   cascade.repair_growth_slack = 0;
   AftOptions testing = off;  // box(8) makes some 20 conflict tests per step
   testing.early_max_tests_per_step = 5;
   testing.early_rate_after_tests = 1e4;
+  AftOptions removals = off;  // any tet taken out by a repair ends the repairs
+  removals.max_removed_per_face = 1e-9;
+  removals.removed_slack = 0;
   DelaunayMeshOptions capped;
   capped.max_rounds = 1;
   EXPECT_THROW(mesh_delaunay(s, capped), std::runtime_error);
@@ -378,7 +382,8 @@ TEST(AftDelaunay, AnAftStoppedEarlyTriesTheWholeDomainThenTheAftAgain) {
   expect_certified(s, plain, "both rules off");
   const std::vector<Point3> whole_points = mesh_delaunay(s).mesh.points;
   for (const bool parallel : {true, false})
-    for (const auto& [o, rule] : {std::pair{cascade, "repair_cascade"}, std::pair{testing, "early_test_rate"}}) {
+    for (const auto& [o, rule] : {std::pair{cascade, "repair_cascade"}, std::pair{testing, "early_test_rate"},
+                                  std::pair{removals, "repair_removals"}}) {
       const std::string stat = rule;
       const std::string what = stat + (parallel ? ", whole domain in parallel" : ", in turn");
       DelaunayMeshOptions d, d_capped = capped;

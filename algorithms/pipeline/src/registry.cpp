@@ -101,6 +101,8 @@ AftOptions aft_options(const Params& p) {
   o.max_front_per_face = non_negative(p, "max_front_per_face", o.max_front_per_face);
   o.max_repair_growth = non_negative(p, "max_repair_growth", o.max_repair_growth);
   o.repair_growth_slack = non_negative(p, "repair_growth_slack", o.repair_growth_slack);
+  o.max_removed_per_face = non_negative(p, "max_removed_per_face", o.max_removed_per_face);
+  o.removed_slack = non_negative(p, "removed_slack", o.removed_slack);
   o.profile = p.get_bool("profile", false);
   return o;
 }

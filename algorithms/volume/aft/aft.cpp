@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <stdexcept>
 #include <unordered_set>
@@ -68,6 +69,8 @@ class Aft {
     if (o_.max_tets_per_face > 0 && o_.max_front_per_face > 0 &&
         o_.size.kind == SizeField::Kind::Coarsening)
       front_budget_ = static_cast<std::size_t>(o_.max_front_per_face * n_f) + 10000;
+    if (o_.max_tets_per_face > 0 && o_.max_removed_per_face > 0)
+      removal_budget_ = static_cast<std::size_t>(o_.max_removed_per_face * n_f + o_.removed_slack);
     min_cos_dihedral_ = std::cos(o.min_front_dihedral_deg * std::numbers::pi / 180);
     // rho: the shortest input edge. No new point comes closer than rho to a front point, so the
     // smallest vertex distance never decreases and the method ends (the paper's Section 2.1).
@@ -96,6 +99,11 @@ class Aft {
     std::uint64_t last_opened = 0, last_left = 0;
     int relaxed_from = o_.strict_repairs;  // the first relaxed cycle
     for (int cycle = 0; cycle < o_.repairs && front_.alive() > 0 && !stats_.over_budget; ++cycle) {
+      // Repairs that have taken out this many tets keep failing (AftOptions::max_removed_per_face).
+      if (stats_.tets_removed > removal_budget_) {
+        stats_.over_budget = stats_.repair_removals = true;
+        break;
+      }
       ++stats_.repairs;
       remove_tets_around_front(layers);
       // A cycle whose front grows far past the cavity it opened is a cascade of ever smaller
@@ -741,6 +749,7 @@ class Aft {
   std::size_t budget_ = 0;       ///< tets at most (0: no budget)
   std::size_t test_budget_ = 0;  ///< conflict tests at most (with budget_)
   std::size_t front_budget_ = 0;  ///< front faces at most (0: no such limit)
+  std::size_t removal_budget_ = SIZE_MAX;  ///< tets the repairs may take out
   std::size_t cycle_front_budget_ = 0;  ///< front faces at most in this repair cycle (0: none)
   std::size_t input_points_ = 0;
   std::vector<char> tets_alive_;

@@ -12,6 +12,7 @@ void report(const Stats& st, std::size_t tets, std::size_t max_front, std::size_
   out["over_budget"] = st.over_budget ? 1 : 0;
   out["repair_cascade"] = st.repair_cascade ? 1 : 0;
   out["early_test_rate"] = st.early_test_rate ? 1 : 0;
+  out["repair_removals"] = st.repair_removals ? 1 : 0;
   out["strict_cycles_skipped"] = static_cast<double>(st.strict_skipped);
   out["stars"] = double(st.stars);
   out["leftover_before_repairs"] = double(st.left_by_advance);

@@ -17,6 +17,7 @@ struct Stats {
   bool over_budget = false;
   bool repair_cascade = false;  ///< over budget by AftOptions::max_repair_growth
   bool early_test_rate = false;  ///< over budget by AftOptions::early_max_tests_per_step
+  bool repair_removals = false;  ///< over budget by AftOptions::max_removed_per_face
   std::size_t strict_skipped = 0;  ///< strict repair cycles skipped (AftOptions::skip_stalled_strict)
   std::size_t left_by_advance = 0;  ///< the front the first advancing stage left (the paper's)
   double t_octree = 0, t_intersection = 0, t_update = 0, t_total = 0;

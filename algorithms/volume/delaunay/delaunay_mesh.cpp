@@ -467,16 +467,16 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
   VolumeResult r = mesh_aft(surface, aft);
   log.aft_seconds = seconds_since(t0);
   auto stat = [&](const char* k) { return r.stats.count(k) && r.stats.at(k) > 0; };
-  // The AFT stopped early, at a repair cycle's cascade (AftOptions::max_repair_growth) or
-  // testing far more than advancing (early_max_tests_per_step), where it would have gone on to
-  // the work budget and the fallback would mesh the whole domain first: the same attempt, made
-  // sooner. Or it skipped strict repair cycles that stalled (skip_stalled_strict), which on the
-  // corpus leaves the same tets. Where the fallback then fails, the AFT runs again without
-  // these three shortcuts and the fallback takes what it leaves (on the corpus only mpi.off:
+  // The AFT stopped early, at a repair cycle's cascade (AftOptions::max_repair_growth),
+  // testing far more than advancing (early_max_tests_per_step) or after repairs that took out
+  // many tets (max_removed_per_face), where it would have gone on to the work budget and the
+  // fallback would mesh the whole domain first: the same attempt, made sooner. Or it skipped
+  // strict repair cycles that stalled (skip_stalled_strict), which on the corpus leaves the
+  // same tets. Where the fallback then fails, the AFT runs again without these four shortcuts and the fallback takes what it leaves (on the corpus only mpi.off:
   // the Delaunay method fails on it alone, and on the 116 faces the strict cycles leave, but
   // meshes the front of its cascade). The whole domain is not tried again: the same input, the
   // same failure.
-  const bool early = stat("repair_cascade") || stat("early_test_rate");
+  const bool early = stat("repair_cascade") || stat("early_test_rate") || stat("repair_removals");
   if (!early && !stat("strict_cycles_skipped"))
     return done(fall_back(surface, std::move(r), delaunay, t0, Whole::Also, log, whole));
   try {
@@ -487,6 +487,7 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
   AftOptions again = aft;
   again.max_repair_growth = 0;
   again.early_max_tests_per_step = 0;
+  again.max_removed_per_face = 0;
   again.skip_stalled_strict = false;
   const auto t1 = std::chrono::steady_clock::now();
   VolumeResult second = mesh_aft(surface, again);

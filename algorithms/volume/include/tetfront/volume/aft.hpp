@@ -129,6 +129,16 @@ struct AftOptions {
   ///   limit where that whole-domain attempt fails (mpi.off: see mesh_aft_delaunay).
   double max_repair_growth = 4;
   double repair_growth_slack = 1000;
+  /// - repairs that keep failing: a repair cycle starts only while the cycles before it have
+  ///   taken out at most max_removed_per_face * N_F + removed_slack tets (max_removed_per_face
+  ///   0: off). On the corpus, where the AFT went on to close or to stop within the budget, the
+  ///   repairs took out at most 12,431 tets (spool, N_F 1,294; armadillo 30,553 of N_F 52,000);
+  ///   TR12J_OCC's took out 187,583 in 17 cycles and 10 s before its cascade, which the fallback
+  ///   then discards (it meshes the whole domain). At 1 and 20,000 the AFT stops there after 7
+  ///   cycles (4.3 s), dino after 13, homer after 9, with the same meshes from aft+delaunay,
+  ///   which treats it as it treats a cascade (see max_repair_growth).
+  double max_removed_per_face = 1;
+  double removed_slack = 20000;
   /// Coarsening: a face's h is at least this fraction of the mean h of the front faces that
   /// share a vertex with it (0: the face's own h only).
   double size_smoothing = 1.0;
