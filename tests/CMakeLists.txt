@@ -41,6 +41,9 @@ add_test(NAME cli.commands
 add_test(NAME cli.check_mesh
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_mesh_tests.sh $<TARGET_FILE:tetfront>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-results/check_mesh)
+add_test(NAME cli.transform_corpus
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/transform_corpus_tests.sh $<TARGET_FILE:tetfront>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-results/transform_corpus)
 
 add_executable(spatial_tests spatial/test_face_octree.cpp)
 target_include_directories(spatial_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
