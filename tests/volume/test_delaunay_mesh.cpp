@@ -14,7 +14,6 @@
 #include <string>
 #include <thread>
 #include <type_traits>
-#include <vector>
 
 #include "support/meshes.hpp"
 #include "tetfront/kernel/cancel.hpp"
@@ -380,7 +379,7 @@ TEST(AftDelaunay, AnAftStoppedEarlyTriesTheWholeDomainThenTheAftAgain) {
   EXPECT_THROW(mesh_delaunay(s, capped), std::runtime_error);
   const VolumeResult plain = mesh_aft_delaunay(s, off, capped);
   expect_certified(s, plain, "both rules off");
-  const std::vector<Point3> whole_points = mesh_delaunay(s).mesh.points;
+  const VolumeResult whole = mesh_delaunay(s);  // the Delaunay method's own mesh
   for (const bool parallel : {true, false})
     for (const auto& [o, rule] : {std::pair{cascade, "repair_cascade"}, std::pair{testing, "early_test_rate"},
                                   std::pair{removals, "repair_removals"}}) {
@@ -392,8 +391,8 @@ TEST(AftDelaunay, AnAftStoppedEarlyTriesTheWholeDomainThenTheAftAgain) {
       expect_certified(s, r, what.c_str());
       EXPECT_EQ(r.stats.at(stat), 1) << what;
       EXPECT_EQ(r.stats.at("delaunay_layers"), 1 << 30) << what;  // the whole domain
-      EXPECT_TRUE(r.mesh.tets == mesh_delaunay(s).mesh.tets) << what;
-      EXPECT_TRUE(r.mesh.points == whole_points) << what;
+      EXPECT_TRUE(r.mesh.tets == whole.mesh.tets) << what;
+      EXPECT_TRUE(r.mesh.points == whole.mesh.points) << what;
       EXPECT_EQ(r.stats.count("aft_runs"), 0u) << what;
       EXPECT_EQ(r.stats.at("fallback_attempts"), 1) << what;
       EXPECT_EQ(r.stats.count("whole_in_parallel"), parallel && two_cores ? 1u : 0u) << what;

@@ -454,10 +454,9 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
     try {
       parallel.emplace(surface, delaunay);
     } catch (const std::system_error&) {  // no thread to be had: the attempt is made in turn
-      parallel.reset();
     }
   }
-  WholeInParallel* whole = parallel ? &*parallel : nullptr;
+  WholeInParallel* beside = parallel ? &*parallel : nullptr;
   // The run's time includes the wait for a whole domain's attempt that was not taken to stop.
   auto done = [&](VolumeResult out) {
     parallel.reset();
@@ -472,15 +471,15 @@ VolumeResult mesh_aft_delaunay(const TriangleSoup& surface, const AftOptions& af
   // many tets (max_removed_per_face), where it would have gone on to the work budget and the
   // fallback would mesh the whole domain first: the same attempt, made sooner. Or it skipped
   // strict repair cycles that stalled (skip_stalled_strict), which on the corpus leaves the
-  // same tets. Where the fallback then fails, the AFT runs again without these four shortcuts and the fallback takes what it leaves (on the corpus only mpi.off:
-  // the Delaunay method fails on it alone, and on the 116 faces the strict cycles leave, but
-  // meshes the front of its cascade). The whole domain is not tried again: the same input, the
-  // same failure.
+  // same tets. Where the fallback then fails, the AFT runs again without these four shortcuts
+  // and the fallback takes what it leaves (on the corpus only mpi.off: the Delaunay method fails
+  // on it alone, and on the 116 faces the strict cycles leave, but meshes the front of its
+  // cascade). The whole domain is not tried again: the same input, the same failure.
   const bool early = stat("repair_cascade") || stat("early_test_rate") || stat("repair_removals");
   if (!early && !stat("strict_cycles_skipped"))
-    return done(fall_back(surface, std::move(r), delaunay, t0, Whole::Also, log, whole));
+    return done(fall_back(surface, std::move(r), delaunay, t0, Whole::Also, log, beside));
   try {
-    return done(fall_back(surface, std::move(r), delaunay, t0, early ? Whole::Only : Whole::Also, log, whole));
+    return done(fall_back(surface, std::move(r), delaunay, t0, early ? Whole::Only : Whole::Also, log, beside));
   } catch (const std::runtime_error&) {
   }
   parallel.reset();  // not needed again (cancelled, where it was not taken)
