@@ -111,6 +111,40 @@ TEST(DelaunayMesh, FanPrismsKeepTheirSurface) {
         }
 }
 
+// Prisms over a regular 7-gon and 8-gon, their caps fans from one vertex, turned off the axes
+// (tests/data/recovery/prism{7,8}_turned.off, by the rotation of scripts/transform-corpus with
+// other angles): each cap and each side is coplanar only to rounding, and the caps' points are
+// cocircular, the sides' four too. Steiner points rounded off those planes leave a face's cover
+// with holes and layers that no edge crosses exactly. On the 7-gon a face's point (its
+// centroid, no edge crossing it) is asked for again: recovery used to give up there, and now
+// puts points into the holes of that face's cover instead. On the 8-gon a needle of three
+// points of one edge was counted in a cover (two of its faces then held an edge twice): no
+// face on one edge alone is part of a cover now. (Of 84 such prisms, 5- to 16-gons, the
+// Delaunay method meshed 39 before and meshes 52 now; the AFT closes all.)
+TEST(DelaunayMesh, PrismsTurnedOffTheAxes) {
+  const std::string dir = std::string(TETFRONT_TEST_DATA) + "/recovery/";
+  const TriangleSoup p7 = read_surface(dir + "prism7_turned.off");
+  ASSERT_EQ(p7.triangles.size(), 24u);
+  DelaunayMeshOptions no_holes;
+  no_holes.max_hole_points = 0;
+  try {
+    mesh_delaunay(p7, no_holes);
+    ADD_FAILURE() << "meshed without points in holes";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("fell on a vertex of input face"), std::string::npos) << e.what();
+  }
+  const VolumeResult r7 = mesh_delaunay(p7);
+  expect_certified(p7, r7, "7-gon prism");
+  EXPECT_GT(r7.stats.at("hole_points"), 0);
+  EXPECT_LE(r7.stats.at("hole_points"), DelaunayMeshOptions{}.max_hole_points);
+
+  const TriangleSoup p8 = read_surface(dir + "prism8_turned.off");
+  ASSERT_EQ(p8.triangles.size(), 28u);
+  const VolumeResult r8 = mesh_delaunay(p8, no_holes);
+  expect_certified(p8, r8, "8-gon prism");
+  EXPECT_EQ(r8.stats.at("hole_points"), 0);
+}
+
 // Both last resorts, a collapse and a star meshed afresh, on a prism where a point has no room
 // when the points are moved wherever valid at once (placement_floor = 0); a few points stay on
 // the surface there, and the split mesh certifies as a refinement of it. At the default floor

@@ -158,6 +158,7 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
   s["tets"] = double(result.mesh.tets.size());
   s["steiner_on_edges"] = double(rec.steiner_edges());
   s["steiner_on_faces"] = double(rec.steiner_faces());
+  s["hole_points"] = double(rec.hole_points());
   s["steiner_left_on_surface"] = double(left);
   s["steiner_copies"] = double(conf.copies);
   s["steiner_collapsed"] = double(conf.collapsed);

@@ -70,6 +70,7 @@ class Recovery {
     max_steiner_ = o.max_steiner ? o.max_steiner : default_steiner_cap(pts.size());
     max_rounds_ = o.max_rounds;
     face_point_limit_ = o.onto_edges_after;
+    max_hole_points_ = o.max_hole_points;
     onto_edges_ = onto_edges || o.onto_edges_after == 0;
     face_points_.assign(faces.size(), 0);
     kind_.assign(pts.size(), Kind::Input);
@@ -195,9 +196,26 @@ class Recovery {
   /// faces kept.
   bool in_cover(u32 c, u32 i, u32 g) const {
     const int s = side_of(c, i, g);
-    if (s == 0) return false;
+    if (s == 0 || on_one_edge(c, i)) return false;
     const u32 inner = s > 0 ? c : dt_.cells()[c].adj[i] >> 2;
     return !flat_on(inner, g);
+  }
+
+  /// Whether the three vertices of face i of cell c lie on one input edge: a needle along it,
+  /// its points rounded off the line, part of no cover whatever its side.
+  bool on_one_edge(u32 c, u32 i) const {
+    const auto& v = dt_.cells()[c].v;
+    const auto& l = kTetFaces[i];
+    const u32 x[3] = {v[l[0]], v[l[1]], v[l[2]]};
+    u32 e = kNone;
+    for (u32 w : x)
+      if (kind_[w] == Kind::OnEdge) e = owner_[w];
+    if (e == kNone) return false;
+    for (u32 w : x)
+      if (kind_[w] == Kind::OnEdge ? owner_[w] != e
+                                   : kind_[w] != Kind::Input || (w != edges_[e][0] && w != edges_[e][1]))
+        return false;
+    return true;
   }
 
   const Delaunay3& dt() const { return dt_; }
@@ -210,6 +228,8 @@ class Recovery {
   std::size_t layered_faces() const { return layered_faces_; }
   int rounds() const { return rounds_; }
   u32 max_face_points() const { return max_face_points_; }
+  /// Face points put into holes of covers where the first choice was a vertex already.
+  u32 hole_points() const { return hole_points_; }
   /// Whether face points nearly on a subsegment go onto it (see the constructor).
   bool onto_edges() const { return onto_edges_; }
   const std::vector<std::array<u32, 3>>& faces() const { return faces_; }
@@ -256,20 +276,100 @@ class Recovery {
     return false;
   }
 
+  /// Inserts Steiner point p of kind k (on input edge or face `owner`); p must be new.
   u32 add_steiner(const Point3& p, Kind k, u32 owner) {
+    u32 existing = kNone;
+    const u32 v = try_add_steiner(p, k, owner, &existing);
+    if (v == kNone)
+      throw std::runtime_error("Delaunay method: a Steiner point fell on vertex " + std::to_string(existing) +
+                               " (features below the coordinates' resolution)");
+    return v;
+  }
+  /// add_steiner(), but kNone (the triangulation unchanged, the vertex at p in *existing) where
+  /// p is a vertex already.
+  u32 try_add_steiner(const Point3& p, Kind k, u32 owner, u32* existing = nullptr) {
     if (steiner_edges_ + steiner_faces_ >= max_steiner_)
       throw std::runtime_error("Delaunay method: geometry recovery needed more than " +
                                std::to_string(max_steiner_) + " Steiner points");
     const u32 before = static_cast<u32>(dt_.points().size());
     const u32 v = dt_.insert(p);
-    if (v != before)
-      throw std::runtime_error("Delaunay method: a Steiner point fell on vertex " + std::to_string(v) +
-                               " (features below the coordinates' resolution)");
+    if (v != before) {
+      if (existing) *existing = v;
+      return kNone;
+    }
     kind_.push_back(k);
     owner_.push_back(owner);
     (k == Kind::OnEdge ? steiner_edges_ : steiner_faces_)++;
     note_new_cells();
     return v;
+  }
+
+  /// Points of input face g where its cover `sub` (the triangulation faces on g) has a hole:
+  /// beside each subsegment of g in no cover face or in two, inward from its midpoint by about
+  /// half its length (where the missing cover face would have its apex), then nearer; then the
+  /// midpoints of the edges inside g in one cover face or in three or more, then the centroids
+  /// of the cover faces on those. Only points strictly inside g (projected, exact) and not
+  /// within rounding of its edges.
+  std::vector<Point3> hole_points(u32 g, const std::vector<std::array<u32, 3>>& sub) const {
+    std::unordered_map<std::uint64_t, int> count;
+    for (const auto& f : sub)
+      for (int i = 0; i < 3; ++i) ++count[edge_key(f[i], f[(i + 1) % 3])];
+    const auto& P = dt_.points();
+    const Point2 a2 = project(g, P[faces_[g][0]]), b2 = project(g, P[faces_[g][1]]), c2 = project(g, P[faces_[g][2]]);
+    const auto inside = [&](const Point3& q) {
+      const Point2 x = project(g, q);
+      const Sign s = axis_sign_[g];
+      if (s == Sign::Zero || orient2d(a2, b2, x) != s || orient2d(b2, c2, x) != s || orient2d(c2, a2, x) != s)
+        return false;
+      // Not within rounding of an edge either: every barycentric coordinate at least 1e-6, and
+      // at 1e-9 of g's longest edge from every edge's line (projected).
+      const auto cross = [](const Point2& p, const Point2& q, const Point2& r) {
+        return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
+      };
+      const auto len = [](const Point2& p, const Point2& q) { return std::hypot(q.x - p.x, q.y - p.y); };
+      const double total = cross(a2, b2, c2);
+      const double lab = len(a2, b2), lbc = len(b2, c2), lca = len(c2, a2), lmax = std::max({lab, lbc, lca});
+      const double ab = cross(a2, b2, x) / total, bc = cross(b2, c2, x) / total, ca = cross(c2, a2, x) / total;
+      return std::min({ab, bc, ca}) >= 1e-6 && ab * std::fabs(total) / lab >= 1e-9 * lmax &&
+             bc * std::fabs(total) / lbc >= 1e-9 * lmax && ca * std::fabs(total) / lca >= 1e-9 * lmax;
+    };
+    std::vector<Point3> out;
+    for (int k = 0; k < 3; ++k) {
+      const u32 e = face_edges_[g][k];
+      const Point3 &A = P[edges_[e][0]], &B = P[edges_[e][1]];
+      const Point3& O = P[faces_[g][(k + 2) % 3]];  // the vertex of g off edge k
+      const auto& pts = edge_points_[e];
+      for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+        const auto it = count.find(edge_key(pts[i].second, pts[i + 1].second));
+        if (it != count.end() && it->second == 1) continue;
+        const Point3 m = lerp(A, B, 0.5 * (pts[i].first + pts[i + 1].first));
+        const double piece = dist(P[pts[i].second], P[pts[i + 1].second]), d = dist(m, O);
+        if (!(d > 0)) continue;
+        for (double alpha = std::min(0.5, 0.5 * piece / d); alpha > 1e-3 * piece / d; alpha *= 0.5) {
+          const Point3 q = lerp(m, O, alpha);
+          if (inside(q)) out.push_back(q);
+        }
+      }
+    }
+    // Edges inside g in one cover face (a hole beside) or in three or more (layers).
+    std::vector<std::uint64_t> odd;
+    for (const auto& [key, n] : count)
+      if (n != 2) odd.push_back(key);
+    std::sort(odd.begin(), odd.end());
+    for (std::uint64_t key : odd) {
+      const u32 x = static_cast<u32>(key >> 32), y = static_cast<u32>(key & 0xffffffffu);
+      const Point3 q = lerp(P[x], P[y], 0.5);
+      if (inside(q)) out.push_back(q);
+    }
+    for (std::uint64_t key : odd)
+      for (const auto& f : sub) {
+        const std::uint64_t k0 = edge_key(f[0], f[1]), k1 = edge_key(f[1], f[2]), k2 = edge_key(f[2], f[0]);
+        if (k0 != key && k1 != key && k2 != key) continue;
+        const Point3 q{(P[f[0]].x + P[f[1]].x + P[f[2]].x) / 3, (P[f[0]].y + P[f[1]].y + P[f[2]].y) / 3,
+                       (P[f[0]].z + P[f[1]].z + P[f[2]].z) / 3};
+        if (inside(q)) out.push_back(q);
+      }
+    return out;
   }
 
   /// Splits every subsegment missing from the triangulation; false when none is missing.
@@ -494,8 +594,25 @@ class Recovery {
       owners.push_back(g);
     }
     for (std::size_t i = 0; i < inserts.size(); ++i) {
-      add_steiner(inserts[i], Kind::OnFace, owners[i]);
-      max_face_points_ = std::max(max_face_points_, ++face_points_[owners[i]]);
+      const u32 g = owners[i];
+      if (try_add_steiner(inserts[i], Kind::OnFace, g) == kNone) {
+        // The point (a crossing, or the centroid) is a vertex already: g was split there before
+        // and is still uncovered (nearly coplanar neighbours: CAD planes off the axes, their
+        // triangles coplanar only to rounding). A point in a hole of g's cover instead.
+        bool added = false;
+        if (hole_points_ < max_hole_points_)
+          for (const Point3& q : hole_points(g, sub[g]))
+            if (try_add_steiner(q, Kind::OnFace, g) != kNone) {
+              added = true;
+              ++hole_points_;
+              break;
+            }
+        if (!added)
+          throw std::runtime_error("Delaunay method: a Steiner point fell on a vertex of input face " +
+                                   std::to_string(g) + " (features below the coordinates' resolution; " +
+                                   std::to_string(hole_points_) + " points put into holes of covers)");
+      }
+      max_face_points_ = std::max(max_face_points_, ++face_points_[g]);
     }
     if (face_point_limit_ > 0 && max_face_points_ > face_point_limit_) {
       const std::string what = "an input face took more than " + std::to_string(face_point_limit_) + " Steiner points";
@@ -642,6 +759,7 @@ class Recovery {
   std::vector<std::uint8_t> covered_;       // per input face: covered at the last face check
   std::vector<u32> face_points_;            // per input face: the Steiner points put on it
   u32 max_face_points_ = 0;
+  u32 max_hole_points_ = 0, hole_points_ = 0;  // points put into holes of covers: cap, count
   std::vector<std::uint8_t> axis_;  // per input face: the coordinate dropped in projections
   std::vector<Sign> axis_sign_;      // and the face's orientation in that projection
 };

@@ -46,6 +46,15 @@ struct DelaunayMeshOptions {
   /// On the corpus's recoveries that finish, no face takes more than 49. Should one take more
   /// that way too, recovery gives up.
   std::uint32_t onto_edges_after = 64;
+  /// Where a face's Steiner point (a crossing, or its centroid where nothing crosses) is a
+  /// vertex already, recovery puts one into a hole of the face's cover instead (beside a
+  /// subsegment the cover misses, or an edge it holds once or thrice), at most this many in one
+  /// recovery; beyond, it gives up. CAD planes off the axes make such faces: their triangles
+  /// coplanar only to rounding, a face's centroid is asked for again and again. 16: the rotated
+  /// TR12J_OCC takes 9; without a cap (and before recovery's needle rule, in_cover()), the 17
+  /// rotated models that fail still failed, in 2.6-54 s instead of 0.8-12 (0: none, the first
+  /// collision ends the recovery).
+  std::uint32_t max_hole_points = 16;
   /// Delaunay refinement after recovery: circumcentres of inside tets with q_T below this are
   /// inserted where they take no surface face or edge (0: none, the paper's method).
   double refine_quality = 0.2;
