@@ -120,29 +120,35 @@ TEST(DelaunayMesh, FanPrismsKeepTheirSurface) {
 // puts points into the holes of that face's cover instead. On the 8-gon a needle of three
 // points of one edge was counted in a cover (two of its faces then held an edge twice): no
 // face on one edge alone is part of a cover now. (Of 84 such prisms, 5- to 16-gons, the
-// Delaunay method meshed 39 before and meshes 52 now; the AFT closes all.)
+// Delaunay method meshed 39 before those two, 52 with them, and all 84 with the patches below;
+// the AFT closes all.)
 TEST(DelaunayMesh, PrismsTurnedOffTheAxes) {
   const std::string dir = std::string(TETFRONT_TEST_DATA) + "/recovery/";
   const TriangleSoup p7 = read_surface(dir + "prism7_turned.off");
   ASSERT_EQ(p7.triangles.size(), 24u);
-  DelaunayMeshOptions no_holes;
-  no_holes.max_hole_points = 0;
-  try {
-    mesh_delaunay(p7, no_holes);
-    ADD_FAILURE() << "meshed without points in holes";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("fell on a vertex of input face"), std::string::npos) << e.what();
-  }
+  // (Without points in holes recovery fails on it: Recovery.PointsIntoHolesOfACover.)
   const VolumeResult r7 = mesh_delaunay(p7);
   expect_certified(p7, r7, "7-gon prism");
   EXPECT_GT(r7.stats.at("hole_points"), 0);
   EXPECT_LE(r7.stats.at("hole_points"), DelaunayMeshOptions{}.max_hole_points);
+  EXPECT_EQ(r7.stats.at("patch_joins"), 0);
+  DelaunayMeshOptions no_holes;
+  no_holes.max_hole_points = 0;
 
   const TriangleSoup p8 = read_surface(dir + "prism8_turned.off");
   ASSERT_EQ(p8.triangles.size(), 28u);
   const VolumeResult r8 = mesh_delaunay(p8, no_holes);
   expect_certified(p8, r8, "8-gon prism");
   EXPECT_EQ(r8.stats.at("hole_points"), 0);
+  EXPECT_EQ(r8.stats.at("patch_joins"), 0);
+
+  // The 7-gon turned another way: recovery face by face fails (Recovery.PatchesOfFacesCoplanar
+  // ToRounding), and the method recovers again with the faces coplanar to rounding joined into
+  // patches: the 7 sides' two triangles each and the caps' 5, 7 + 2 * 4 joins.
+  const TriangleSoup q7 = read_surface(dir + "prism7_turned_b.off");
+  const VolumeResult rq = mesh_delaunay(q7);
+  expect_certified(q7, rq, "7-gon prism, turned the other way");
+  EXPECT_EQ(rq.stats.at("patch_joins"), 15);
 }
 
 // Both last resorts, a collapse and a star meshed afresh, on a prism where a point has no room

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "recovery.hpp"
+#include "tetfront/mesh/io.hpp"
 
 namespace tetfront::delaunay_detail {
 namespace {
@@ -120,6 +121,67 @@ TEST(Recovery, OntoTheEdgesIsNotTheFirstWay) {
     EXPECT_NE(std::string(e.what()).find("gave up"), std::string::npos) << e.what();
   }
   EXPECT_EQ(second.max_face_points(), o.onto_edges_after + 1);
+}
+
+struct Prism {
+  std::vector<Point3> pts;
+  std::vector<std::array<u32, 3>> faces;
+};
+Prism read_prism(const std::string& name) {
+  const TriangleSoup s = read_surface(std::string(TETFRONT_TEST_DATA) + "/recovery/" + name);
+  Prism p{s.points, {}};
+  for (const Triangle& t : s.triangles) p.faces.push_back({t.v[0].value, t.v[1].value, t.v[2].value});
+  return p;
+}
+
+// A prism over a regular 7-gon turned off the axes (DelaunayMesh.PrismsTurnedOffTheAxes): a
+// face's centroid, no edge crossing it, is asked for a second time. Without points into the
+// holes of its cover recovery gives up there; with them it finishes.
+TEST(Recovery, PointsIntoHolesOfACover) {
+  const auto [pts, faces] = read_prism("prism7_turned.off");
+  ASSERT_EQ(faces.size(), 24u);
+  DelaunayMeshOptions no_holes;
+  no_holes.max_hole_points = 0;
+  Recovery stuck(pts, faces, no_holes);
+  try {
+    stuck.recover();
+    ADD_FAILURE() << "recovered without points in holes";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("fell on a vertex of input face"), std::string::npos) << e.what();
+  }
+  Recovery r(pts, faces, DelaunayMeshOptions{});
+  ASSERT_NO_THROW(r.recover());
+  EXPECT_GT(r.hole_points(), 0u);
+  EXPECT_NO_THROW(r.classify());
+}
+
+// A prism over a regular 7-gon, its caps fans, turned off the axes: each side and cap is
+// coplanar only to rounding. Face by face, a flat cell between a face's points and a
+// neighbour's (both within rounding of the plane) counts as no layer, so two layers of the
+// face's triangulation are both in its cover, or, the other way, a cell across the edge the
+// two share hides the face's part there; the face's centroid is asked for again, and its
+// points into holes do not close the cover. With the faces coplanar to rounding joined into
+// patches, such cells are flat on the patch, and an edge between patch points across a
+// subsegment inside the patch splits it there (in_plane_crossing): recovered.
+TEST(Recovery, PatchesOfFacesCoplanarToRounding) {
+  const auto [pts, faces] = read_prism("prism7_turned_b.off");
+  ASSERT_EQ(faces.size(), 24u);
+  const DelaunayMeshOptions o;
+  Recovery apart(pts, faces, o);
+  EXPECT_EQ(apart.patch_joins(), 0u);
+  EXPECT_THROW(apart.recover(), std::runtime_error);
+  Recovery joined(pts, faces, o, false, true);
+  EXPECT_EQ(joined.patch_joins(), 15u);
+  ASSERT_NO_THROW(joined.recover());
+  EXPECT_NO_THROW(joined.classify());
+  EXPECT_EQ(joined.hole_points(), 0u);
+
+  // Faces bent by more than rounding are not joined: the caps lifted at their centres by
+  // 1e-9 of the prism's size (vertex 0 of each fan, the common vertex, moved off the plane).
+  std::vector<Point3> bent = pts;
+  for (u32 v : {faces[0][0], faces[5][0]}) bent[v].x += 1e-9;
+  Recovery few(bent, faces, o, false, true);
+  EXPECT_EQ(few.patch_joins(), 7u);
 }
 
 }  // namespace

@@ -94,16 +94,34 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
   for (u32 v : global) pts.push_back(surface.points[v]);
 
   std::optional<Recovery> rec_once;
+  // Recovery and the cells' labels; false where patches are asked for and there are none.
+  const auto recover = [&](bool patches) {
+    try {
+      rec_once.emplace(pts, faces, options, false, patches);
+      if (patches && rec_once->patch_joins() == 0) return false;
+      rec_once->recover();
+    } catch (const delaunay_detail::FacePointsOnEdges&) {
+      rec_once.emplace(pts, faces, options, true, patches);
+      rec_once->recover();
+    }
+    rec_once->classify();
+    return true;
+  };
   try {
-    rec_once.emplace(pts, faces, options);
-    rec_once->recover();
-  } catch (const delaunay_detail::FacePointsOnEdges&) {
-    rec_once.emplace(pts, faces, options, true);
-    rec_once->recover();
+    recover(false);
+  } catch (const std::runtime_error& first) {
+    // Again with the faces coplanar to rounding joined into patches (Recovery's
+    // find_patches), where there are such: CAD planes off the axes.
+    bool again = false;
+    try {
+      again = recover(true);
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(std::string(first.what()) + "; again with faces coplanar to rounding as one: " + e.what());
+    }
+    if (!again) throw;
   }
   Recovery& rec = *rec_once;
   const double t_recover = seconds_since(t0);
-  rec.classify();
   const auto t_refine0 = std::chrono::steady_clock::now();
   // Refinement's points are capped at N_V + 1000 unless the caller sets the cap: sliver removal
   // collapses most of them again (cheese: 35,516 under 4 N_V + 1000 took sliver removal from
@@ -159,6 +177,7 @@ VolumeResult mesh_delaunay(const TriangleSoup& surface, const DelaunayMeshOption
   s["steiner_on_edges"] = double(rec.steiner_edges());
   s["steiner_on_faces"] = double(rec.steiner_faces());
   s["hole_points"] = double(rec.hole_points());
+  s["patch_joins"] = double(rec.patch_joins());
   s["steiner_left_on_surface"] = double(left);
   s["steiner_copies"] = double(conf.copies);
   s["steiner_collapsed"] = double(conf.collapsed);

@@ -60,7 +60,7 @@ class Recovery {
   /// onto_edges: face points nearly on a subsegment go onto it (onto_subsegment()), as after
   /// FacePointsOnEdges.
   Recovery(const std::vector<Point3>& pts, const std::vector<std::array<u32, 3>>& faces,
-           const DelaunayMeshOptions& o, bool onto_edges = false)
+           const DelaunayMeshOptions& o, bool onto_edges = false, bool patches = false)
       : faces_(faces), dt_(pts) {
     for (u32 i = 0; i < pts.size(); ++i)
       if (dt_.input_vertex()[i] != i)
@@ -100,6 +100,9 @@ class Recovery {
       axis_sign_[f] = orient2d(project(f, pts[faces[f][0]]), project(f, pts[faces[f][1]]),
                                project(f, pts[faces[f][2]]));
     }
+    patch_.resize(faces.size());
+    for (u32 f = 0; f < faces.size(); ++f) patch_[f] = f;
+    if (patches) patches_ = find_patches(pts);
   }
 
   /// Geometry recovery: Steiner points until every input edge and face is a union of
@@ -166,13 +169,68 @@ class Recovery {
     return kNone;
   }
 
-  /// Whether every vertex of cell c lies on input face g: a flat cell between two layers of
-  /// triangulation faces on g (Steiner points rounded off g's plane make them).
+  /// Whether every vertex of cell c lies on input face g (with patches: on g's patch): a flat
+  /// cell between two layers of triangulation faces on g (Steiner points rounded off g's plane
+  /// make them).
   bool flat_on(u32 c, u32 g) const {
     if (!dt_.finite(c)) return false;
     for (u32 w : dt_.cells()[c].v)
-      if (!on_face(w, g)) return false;
+      if (patches_ ? !on_patch(w, patch_[g]) : !on_face(w, g)) return false;
     return true;
+  }
+  /// Whether vertex v lies on a face of patch p.
+  bool on_patch(u32 v, u32 p) const {
+    bool on = false;
+    for_each_face_of(v, [&](u32 g) { on |= patch_[g] == p; });
+    return on;
+  }
+  /// Patches: input faces joined across their edges where the two are coplanar to rounding
+  /// (each one's far vertex within 1e-12 of the bounding box's diagonal of the other's plane,
+  /// the normals the same way); returns the joins. Asked for where recovery face by face
+  /// failed: on CAD planes off the axes a cell of points of a face and of its neighbour, all
+  /// within rounding of the plane, is flat, but not on either face, so it was no layer, and two
+  /// layers of a face's triangulation both counted in its cover (or a cell across the edge
+  /// the two share hid the face's part there). Flat on the patch it is a layer; where a
+  /// triangulation edge between patch points crosses a subsegment inside the patch, that
+  /// subsegment is split there (in_plane_crossing()).
+  std::size_t find_patches(const std::vector<Point3>& pts) {
+    Point3 lo = pts.empty() ? Point3{} : pts[0], hi = lo;
+    for (const Point3& p : pts) {
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+    const double tol = 1e-12 * dist(lo, hi);
+    std::size_t joined = 0;
+    const auto root = [&](u32 f) {
+      while (patch_[f] != f) f = patch_[f] = patch_[patch_[f]];
+      return f;
+    };
+    const auto off_plane = [&](u32 f, const Point3& q) {
+      const Point3 &a = pts[faces_[f][0]], &b = pts[faces_[f][1]], &c = pts[faces_[f][2]];
+      const Point3 n = normal(a, b, c);
+      const double nn = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+      if (!(nn > 0)) return double(INFINITY);
+      return std::fabs((q.x - a.x) * n.x + (q.y - a.y) * n.y + (q.z - a.z) * n.z) / nn;
+    };
+    for (u32 e = 0; e < edges_.size(); ++e) {
+      const auto& ef = edge_faces_[e];
+      if (ef.size() != 2) continue;
+      const u32 f = ef[0], g = ef[1];
+      const auto far = [&](u32 h) {
+        for (u32 v : faces_[h])
+          if (v != edges_[e][0] && v != edges_[e][1]) return v;
+        return kNone;
+      };
+      const u32 x = far(f), y = far(g);
+      if (x == kNone || y == kNone) continue;
+      const Point3 nf = normal(pts[faces_[f][0]], pts[faces_[f][1]], pts[faces_[f][2]]),
+                   ng = normal(pts[faces_[g][0]], pts[faces_[g][1]], pts[faces_[g][2]]);
+      if (nf.x * ng.x + nf.y * ng.y + nf.z * ng.z <= 0) continue;
+      if (!(off_plane(f, pts[y]) <= tol && off_plane(g, pts[x]) <= tol)) continue;
+      if (root(f) != root(g)) patch_[root(f)] = root(g), ++joined;
+    }
+    for (u32 f = 0; f < faces_.size(); ++f) patch_[f] = root(f);
+    return joined;
   }
   /// p projected on input face g's dominant plane (the axis of g's largest normal component
   /// dropped), and g's orientation there (Zero for a face degenerate in it).
@@ -230,6 +288,8 @@ class Recovery {
   u32 max_face_points() const { return max_face_points_; }
   /// Face points put into holes of covers where the first choice was a vertex already.
   u32 hole_points() const { return hole_points_; }
+  /// Joins of input faces into patches (faces coplanar to rounding; 0 unless asked for).
+  std::size_t patch_joins() const { return patches_; }
   /// Whether face points nearly on a subsegment go onto it (see the constructor).
   bool onto_edges() const { return onto_edges_; }
   const std::vector<std::array<u32, 3>>& faces() const { return faces_; }
@@ -573,6 +633,13 @@ class Recovery {
     for (u32 g : uncovered) {
       Point3 p;
       const bool crossing = crossing_point(g, start, list, p);
+      if (!crossing && patches_ > 0) {
+        const EdgeSplit on = in_plane_crossing(g, start, list);
+        if (on.edge != kNone) {
+          edge_splits.push_back(on);
+          continue;
+        }
+      }
       if (!crossing) {
         // No edge crosses g's interior (the rounding of earlier Steiner points can leave a face
         // uncovered that way): split it at its centroid.
@@ -644,6 +711,61 @@ class Recovery {
     u32 edge;
     double t0, t;  // the subsegment's start on the edge, the split's
   };
+  /// A triangulation edge between points of g's patch that crosses one of g's subsegments
+  /// shared with the patch (projected on g's plane, exact): that subsegment's split at the
+  /// crossing, else edge kNone.
+  EdgeSplit in_plane_crossing(u32 g, const std::vector<u32>& start, const std::vector<u32>& list) const {
+    const auto& P = dt_.points();
+    const auto& cells = dt_.cells();
+    const u32 p = patch_[g];
+    EdgeSplit best{kNone, NAN, NAN};
+    double best_gap = -1;
+    for (u32 e : face_edges_[g]) {
+      const auto& ef = edge_faces_[e];
+      bool shared = false;
+      for (u32 h : ef) shared |= h != g && patch_[h] == p;
+      if (!shared) continue;
+      const auto& pts = edge_points_[e];
+      const Point3 &A = P[edges_[e][0]], &B = P[edges_[e][1]];
+      for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+        const u32 a = pts[i].second, b = pts[i + 1].second;
+        const Point2 a2 = project(g, P[a]), b2 = project(g, P[b]);
+        std::unordered_set<std::uint64_t> tried;
+        for (u32 w : {a, b})
+          for (u32 k = start[w]; k < start[w + 1]; ++k) {
+            const auto& v = cells[list[k]].v;
+            for (int x = 0; x < 4; ++x)
+              for (int y = x + 1; y < 4; ++y) {
+                const u32 vx = v[x], vy = v[y];
+                if (vx == a || vx == b || vy == a || vy == b) continue;
+                if (!on_patch(vx, p) || !on_patch(vy, p) || !tried.insert(edge_key(vx, vy)).second) continue;
+                const Point2 x2 = project(g, P[vx]), y2 = project(g, P[vy]);
+                const Sign s1 = orient2d(a2, b2, x2), s2 = orient2d(a2, b2, y2);
+                if (s1 == Sign::Zero || s2 == Sign::Zero || s1 == s2) continue;
+                const Sign s3 = orient2d(x2, y2, a2), s4 = orient2d(x2, y2, b2);
+                if (s3 == Sign::Zero || s4 == Sign::Zero || s3 == s4) continue;
+                // The crossing's parameter along ab (doubles), then along the input edge.
+                const double d1 = (b2.x - a2.x) * (y2.y - x2.y) - (b2.y - a2.y) * (y2.x - x2.x);
+                if (!(std::fabs(d1) > 0)) continue;
+                const double u = ((x2.x - a2.x) * (y2.y - x2.y) - (x2.y - a2.y) * (y2.x - x2.x)) / d1;
+                const double t0 = pts[i].first, t1 = pts[i + 1].first;
+                const double t = t0 + std::clamp(u, 0.0, 1.0) * (t1 - t0);
+                const double gap = std::min(t - t0, t1 - t);
+                if (!(gap > 1e-6 * (t1 - t0))) continue;
+                const Point3 q = lerp(A, B, t);
+                bool fresh = true;
+                for (double z : {t0, t1}) {
+                  const Point3 r = lerp(A, B, z);
+                  fresh &= !(q.x == r.x && q.y == r.y && q.z == r.z);
+                }
+                if (fresh && gap > best_gap) best_gap = gap, best = {e, t0, t};
+              }
+          }
+      }
+    }
+    return best;
+  }
+
   EdgeSplit onto_subsegment(u32 g, const Point3& p) const {
     const auto& P = dt_.points();
     for (u32 e : face_edges_[g]) {
@@ -760,6 +882,8 @@ class Recovery {
   std::vector<u32> face_points_;            // per input face: the Steiner points put on it
   u32 max_face_points_ = 0;
   u32 max_hole_points_ = 0, hole_points_ = 0;  // points put into holes of covers: cap, count
+  std::size_t patches_ = 0;  // joins of faces into patches (0: every face its own)
+  std::vector<u32> patch_;  // per input face: its patch (find_patches), a face's id
   std::vector<std::uint8_t> axis_;  // per input face: the coordinate dropped in projections
   std::vector<Sign> axis_sign_;      // and the face's orientation in that projection
 };
