@@ -113,6 +113,8 @@ DelaunayMeshOptions delaunay_options(const Params& p) {
   o.max_rounds = int_in(p, "max_rounds_recovery", o.max_rounds, 1, 1000000);
   o.onto_edges_after = static_cast<std::uint32_t>(int_in(p, "onto_edges_after", o.onto_edges_after, 0, 1 << 30));
   o.max_hole_points = static_cast<std::uint32_t>(int_in(p, "max_hole_points", o.max_hole_points, 0, 1 << 30));
+  o.max_hole_points_in_patches = static_cast<std::uint32_t>(
+      int_in(p, "max_hole_points_in_patches", o.max_hole_points_in_patches, 0, 1 << 30));
   o.max_layers = int_in(p, "max_layers", o.max_layers, 0, 1000);
   o.min_layers = int_in(p, "min_layers", o.min_layers, 0, 1000);
   o.quality_layers = int_in(p, "quality_layers", o.quality_layers, 0, 1000);

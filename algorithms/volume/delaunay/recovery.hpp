@@ -70,7 +70,7 @@ class Recovery {
     max_steiner_ = o.max_steiner ? o.max_steiner : default_steiner_cap(pts.size());
     max_rounds_ = o.max_rounds;
     face_point_limit_ = o.onto_edges_after;
-    max_hole_points_ = o.max_hole_points;
+    max_hole_points_ = patches ? o.max_hole_points_in_patches : o.max_hole_points;
     onto_edges_ = onto_edges || o.onto_edges_after == 0;
     face_points_.assign(faces.size(), 0);
     kind_.assign(pts.size(), Kind::Input);

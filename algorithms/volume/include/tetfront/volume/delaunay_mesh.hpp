@@ -55,6 +55,11 @@ struct DelaunayMeshOptions {
   /// rotated models that fail still failed, in 2.6-54 s instead of 0.8-12 (0: none, the first
   /// collision ends the recovery).
   std::uint32_t max_hole_points = 16;
+  /// The same where recovery runs again with the faces coplanar to rounding joined into
+  /// patches (after it failed face by face). 200: on the corpus turned off the axes lever,
+  /// hinge, part1, rotor_small and turbine then mesh (they take 1-187), none at 16; the
+  /// rotated models that still fail take 2-6x longer to fail (anchor 2.7 -> 16 s).
+  std::uint32_t max_hole_points_in_patches = 200;
   /// Delaunay refinement after recovery: circumcentres of inside tets with q_T below this are
   /// inserted where they take no surface face or edge (0: none, the paper's method).
   double refine_quality = 0.2;
