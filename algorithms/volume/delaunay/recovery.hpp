@@ -32,6 +32,10 @@ inline Point3 lerp(const Point3& a, const Point3& b, double t) {
   return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z)};
 }
 
+inline Point3 centroid(const Point3& a, const Point3& b, const Point3& c) {
+  return {(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3, (a.z + b.z + c.z) / 3};
+}
+
 inline double dist(const Point3& a, const Point3& b) {
   return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
 }
@@ -193,45 +197,7 @@ class Recovery {
   /// the two share hid the face's part there). Flat on the patch it is a layer; where a
   /// triangulation edge between patch points crosses a subsegment inside the patch, that
   /// subsegment is split there (in_plane_crossing()).
-  std::size_t find_patches(const std::vector<Point3>& pts) {
-    Point3 lo = pts.empty() ? Point3{} : pts[0], hi = lo;
-    for (const Point3& p : pts) {
-      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-    }
-    const double tol = 1e-12 * dist(lo, hi);
-    std::size_t joined = 0;
-    const auto root = [&](u32 f) {
-      while (patch_[f] != f) f = patch_[f] = patch_[patch_[f]];
-      return f;
-    };
-    const auto off_plane = [&](u32 f, const Point3& q) {
-      const Point3 &a = pts[faces_[f][0]], &b = pts[faces_[f][1]], &c = pts[faces_[f][2]];
-      const Point3 n = normal(a, b, c);
-      const double nn = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
-      if (!(nn > 0)) return double(INFINITY);
-      return std::fabs((q.x - a.x) * n.x + (q.y - a.y) * n.y + (q.z - a.z) * n.z) / nn;
-    };
-    for (u32 e = 0; e < edges_.size(); ++e) {
-      const auto& ef = edge_faces_[e];
-      if (ef.size() != 2) continue;
-      const u32 f = ef[0], g = ef[1];
-      const auto far = [&](u32 h) {
-        for (u32 v : faces_[h])
-          if (v != edges_[e][0] && v != edges_[e][1]) return v;
-        return kNone;
-      };
-      const u32 x = far(f), y = far(g);
-      if (x == kNone || y == kNone) continue;
-      const Point3 nf = normal(pts[faces_[f][0]], pts[faces_[f][1]], pts[faces_[f][2]]),
-                   ng = normal(pts[faces_[g][0]], pts[faces_[g][1]], pts[faces_[g][2]]);
-      if (nf.x * ng.x + nf.y * ng.y + nf.z * ng.z <= 0) continue;
-      if (!(off_plane(f, pts[y]) <= tol && off_plane(g, pts[x]) <= tol)) continue;
-      if (root(f) != root(g)) patch_[root(f)] = root(g), ++joined;
-    }
-    for (u32 f = 0; f < faces_.size(); ++f) patch_[f] = root(f);
-    return joined;
-  }
+  std::size_t find_patches(const std::vector<Point3>& pts);
   /// p projected on input face g's dominant plane (the axis of g's largest normal component
   /// dropped), and g's orientation there (Zero for a face degenerate in it).
   Point2 project(u32 g, const Point3& p) const {
@@ -370,67 +336,7 @@ class Recovery {
   /// midpoints of the edges inside g in one cover face or in three or more, then the centroids
   /// of the cover faces on those. Only points strictly inside g (projected, exact) and not
   /// within rounding of its edges.
-  std::vector<Point3> hole_points(u32 g, const std::vector<std::array<u32, 3>>& sub) const {
-    std::unordered_map<std::uint64_t, int> count;
-    for (const auto& f : sub)
-      for (int i = 0; i < 3; ++i) ++count[edge_key(f[i], f[(i + 1) % 3])];
-    const auto& P = dt_.points();
-    const Point2 a2 = project(g, P[faces_[g][0]]), b2 = project(g, P[faces_[g][1]]), c2 = project(g, P[faces_[g][2]]);
-    const auto inside = [&](const Point3& q) {
-      const Point2 x = project(g, q);
-      const Sign s = axis_sign_[g];
-      if (s == Sign::Zero || orient2d(a2, b2, x) != s || orient2d(b2, c2, x) != s || orient2d(c2, a2, x) != s)
-        return false;
-      // Not within rounding of an edge either: every barycentric coordinate at least 1e-6, and
-      // at 1e-9 of g's longest edge from every edge's line (projected).
-      const auto cross = [](const Point2& p, const Point2& q, const Point2& r) {
-        return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
-      };
-      const auto len = [](const Point2& p, const Point2& q) { return std::hypot(q.x - p.x, q.y - p.y); };
-      const double total = cross(a2, b2, c2);
-      const double lab = len(a2, b2), lbc = len(b2, c2), lca = len(c2, a2), lmax = std::max({lab, lbc, lca});
-      const double ab = cross(a2, b2, x) / total, bc = cross(b2, c2, x) / total, ca = cross(c2, a2, x) / total;
-      return std::min({ab, bc, ca}) >= 1e-6 && ab * std::fabs(total) / lab >= 1e-9 * lmax &&
-             bc * std::fabs(total) / lbc >= 1e-9 * lmax && ca * std::fabs(total) / lca >= 1e-9 * lmax;
-    };
-    std::vector<Point3> out;
-    for (int k = 0; k < 3; ++k) {
-      const u32 e = face_edges_[g][k];
-      const Point3 &A = P[edges_[e][0]], &B = P[edges_[e][1]];
-      const Point3& O = P[faces_[g][(k + 2) % 3]];  // the vertex of g off edge k
-      const auto& pts = edge_points_[e];
-      for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
-        const auto it = count.find(edge_key(pts[i].second, pts[i + 1].second));
-        if (it != count.end() && it->second == 1) continue;
-        const Point3 m = lerp(A, B, 0.5 * (pts[i].first + pts[i + 1].first));
-        const double piece = dist(P[pts[i].second], P[pts[i + 1].second]), d = dist(m, O);
-        if (!(d > 0)) continue;
-        for (double alpha = std::min(0.5, 0.5 * piece / d); alpha > 1e-3 * piece / d; alpha *= 0.5) {
-          const Point3 q = lerp(m, O, alpha);
-          if (inside(q)) out.push_back(q);
-        }
-      }
-    }
-    // Edges inside g in one cover face (a hole beside) or in three or more (layers).
-    std::vector<std::uint64_t> odd;
-    for (const auto& [key, n] : count)
-      if (n != 2) odd.push_back(key);
-    std::sort(odd.begin(), odd.end());
-    for (std::uint64_t key : odd) {
-      const u32 x = static_cast<u32>(key >> 32), y = static_cast<u32>(key & 0xffffffffu);
-      const Point3 q = lerp(P[x], P[y], 0.5);
-      if (inside(q)) out.push_back(q);
-    }
-    for (std::uint64_t key : odd)
-      for (const auto& f : sub) {
-        const std::uint64_t k0 = edge_key(f[0], f[1]), k1 = edge_key(f[1], f[2]), k2 = edge_key(f[2], f[0]);
-        if (k0 != key && k1 != key && k2 != key) continue;
-        const Point3 q{(P[f[0]].x + P[f[1]].x + P[f[2]].x) / 3, (P[f[0]].y + P[f[1]].y + P[f[2]].y) / 3,
-                       (P[f[0]].z + P[f[1]].z + P[f[2]].z) / 3};
-        if (inside(q)) out.push_back(q);
-      }
-    return out;
-  }
+  std::vector<Point3> hole_points(u32 g, const std::vector<std::array<u32, 3>>& sub) const;
 
   /// Splits every subsegment missing from the triangulation; false when none is missing.
   bool split_missing_edges() {
@@ -530,11 +436,7 @@ class Recovery {
     const double t = m0 == m1 ? s : m0 ? dist(q, A) / len : 1 - dist(q, B) / len;
     const double margin = 1e-6 * (t1 - t0);
     if (!(t > t0 + margin && t < t1 - margin)) return NAN;
-    const Point3 p = lerp(A, B, t);
-    for (double u : {t0, t1}) {
-      const Point3 x = lerp(A, B, u);
-      if (p.x == x.x && p.y == x.y && p.z == x.z) return NAN;
-    }
+    if (at_an_end(e, t0, t1, t)) return NAN;
     return t;
   }
 
@@ -645,7 +547,7 @@ class Recovery {
         // uncovered that way): split it at its centroid.
         const auto& P = dt_.points();
         const Point3 &a = P[faces_[g][0]], &b = P[faces_[g][1]], &c = P[faces_[g][2]];
-        p = {(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3, (a.z + b.z + c.z) / 3};
+        p = centroid(a, b, c);
       }
       // A crossing nearly on one of g's subsegments goes onto that subsegment instead (see
       // onto_subsegment()). The centroid does not: there no edge crosses g, and the subsegment's
@@ -714,57 +616,7 @@ class Recovery {
   /// A triangulation edge between points of g's patch that crosses one of g's subsegments
   /// shared with the patch (projected on g's plane, exact): that subsegment's split at the
   /// crossing, else edge kNone.
-  EdgeSplit in_plane_crossing(u32 g, const std::vector<u32>& start, const std::vector<u32>& list) const {
-    const auto& P = dt_.points();
-    const auto& cells = dt_.cells();
-    const u32 p = patch_[g];
-    EdgeSplit best{kNone, NAN, NAN};
-    double best_gap = -1;
-    for (u32 e : face_edges_[g]) {
-      const auto& ef = edge_faces_[e];
-      bool shared = false;
-      for (u32 h : ef) shared |= h != g && patch_[h] == p;
-      if (!shared) continue;
-      const auto& pts = edge_points_[e];
-      const Point3 &A = P[edges_[e][0]], &B = P[edges_[e][1]];
-      for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
-        const u32 a = pts[i].second, b = pts[i + 1].second;
-        const Point2 a2 = project(g, P[a]), b2 = project(g, P[b]);
-        std::unordered_set<std::uint64_t> tried;
-        for (u32 w : {a, b})
-          for (u32 k = start[w]; k < start[w + 1]; ++k) {
-            const auto& v = cells[list[k]].v;
-            for (int x = 0; x < 4; ++x)
-              for (int y = x + 1; y < 4; ++y) {
-                const u32 vx = v[x], vy = v[y];
-                if (vx == a || vx == b || vy == a || vy == b) continue;
-                if (!on_patch(vx, p) || !on_patch(vy, p) || !tried.insert(edge_key(vx, vy)).second) continue;
-                const Point2 x2 = project(g, P[vx]), y2 = project(g, P[vy]);
-                const Sign s1 = orient2d(a2, b2, x2), s2 = orient2d(a2, b2, y2);
-                if (s1 == Sign::Zero || s2 == Sign::Zero || s1 == s2) continue;
-                const Sign s3 = orient2d(x2, y2, a2), s4 = orient2d(x2, y2, b2);
-                if (s3 == Sign::Zero || s4 == Sign::Zero || s3 == s4) continue;
-                // The crossing's parameter along ab (doubles), then along the input edge.
-                const double d1 = (b2.x - a2.x) * (y2.y - x2.y) - (b2.y - a2.y) * (y2.x - x2.x);
-                if (!(std::fabs(d1) > 0)) continue;
-                const double u = ((x2.x - a2.x) * (y2.y - x2.y) - (x2.y - a2.y) * (y2.x - x2.x)) / d1;
-                const double t0 = pts[i].first, t1 = pts[i + 1].first;
-                const double t = t0 + std::clamp(u, 0.0, 1.0) * (t1 - t0);
-                const double gap = std::min(t - t0, t1 - t);
-                if (!(gap > 1e-6 * (t1 - t0))) continue;
-                const Point3 q = lerp(A, B, t);
-                bool fresh = true;
-                for (double z : {t0, t1}) {
-                  const Point3 r = lerp(A, B, z);
-                  fresh &= !(q.x == r.x && q.y == r.y && q.z == r.z);
-                }
-                if (fresh && gap > best_gap) best_gap = gap, best = {e, t0, t};
-              }
-          }
-      }
-    }
-    return best;
-  }
+  EdgeSplit in_plane_crossing(u32 g, const std::vector<u32>& start, const std::vector<u32>& list) const;
 
   EdgeSplit onto_subsegment(u32 g, const Point3& p) const {
     const auto& P = dt_.points();
@@ -779,13 +631,25 @@ class Recovery {
     return {kNone, NAN, NAN};
   }
 
+  /// For each edge of the triangles `sub` (edge_key), how many of them hold it.
+  static std::unordered_map<std::uint64_t, int> edge_counts(const std::vector<std::array<u32, 3>>& sub) {
+    std::unordered_map<std::uint64_t, int> count;
+    for (const auto& f : sub)
+      for (int i = 0; i < 3; ++i) ++count[edge_key(f[i], f[(i + 1) % 3])];
+    return count;
+  }
+  /// Whether the point at parameter t of input edge e is, in doubles, the point at t0 or t1.
+  bool at_an_end(u32 e, double t0, double t1, double t) const {
+    const Point3 &A = dt_.points()[edges_[e][0]], &B = dt_.points()[edges_[e][1]];
+    const Point3 p = lerp(A, B, t);
+    return p == lerp(A, B, t0) || p == lerp(A, B, t1);
+  }
+
   /// The faces on g make a disk bounded by g's subsegments: each subsegment in one of them,
   /// every other edge in two.
   bool covered(u32 g, const std::vector<std::array<u32, 3>>& sub) const {
     if (sub.empty()) return false;
-    std::unordered_map<std::uint64_t, int> count;
-    for (const auto& f : sub)
-      for (int i = 0; i < 3; ++i) ++count[edge_key(f[i], f[(i + 1) % 3])];
+    const std::unordered_map<std::uint64_t, int> count = edge_counts(sub);
     std::size_t boundary = 0;
     for (u32 e : face_edges_[g]) {
       const auto& pts = edge_points_[e];
