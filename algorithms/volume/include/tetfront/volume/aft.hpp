@@ -84,7 +84,10 @@ struct AftOptions {
   /// When no candidate fits, new points at 1, 0.7 and 0.45 h on the normal are tried, kept off
   /// the front points by this fraction of h (0: no such fallback).
   double fallback_keep = 0.4;
-  double search_radius = 1.6;           ///< candidates within this factor of the tet's radius
+  /// The search ball: the ideal tet's about its centre, this many times as large; the front is
+  /// queried in the smallest ball holding it and the keep-off ball around the ideal point, and
+  /// every front point in that ball is a candidate.
+  double search_radius = 1.6;
   double min_front_dihedral_deg = 8;    ///< front check against acute front dihedral angles
   /// After the lowest threshold, a closing stage: no front dihedral check, new points nearer
   /// the face and at the centre of the points around, kept off only by rho.
