@@ -5,8 +5,15 @@
 // Rows are named aft/<exact|failsafe>/cube_u_m<M>. m3, m7, m14 and m26 are registered by
 // default; m53 and m107 only when TETFRONT_BENCH_LARGE=1 is set in the environment.
 //
-// Each front is read with read_surface (which reads .off.gz) once, outside the timed loop. The timed loop is one
-// mesh_aft call per iteration, without profiling. Counters:
+// Each front is read with read_surface (which reads .off.gz) once, outside the timed loop, and
+// turned into its 48 images under the cube's symmetries (axes permuted, signs flipped: exact in
+// floating point, orientation kept). Iteration i meshes image i mod 48: the same problem in
+// another order of steps, so that a small front is not learnt by the branch predictor from one
+// iteration to the next (cube_u_m3, 99 tets in 0.3 ms, then ran some 35% faster per tet after
+// 20 runs of the very same input than the first time; no mesh is made twice in real use). The
+// rows aft_same/<policy>/cube_u_m<M> (m3 and m7) mesh the front as read every time, as the
+// rows did before. The timed loop is one mesh_aft call per iteration, without profiling.
+// Counters:
 //   faces               input front triangles (N_F)
 //   tets                tets of the last timed run
 //   tets_per_s          tets / wall time of the mesh_aft call (averaged over the iterations)
@@ -53,10 +60,37 @@ Front load_front(const std::string& name) {
   return tetfront::read_surface(std::filesystem::path(TETFRONT_CUBE_FRONTS_DIR) / (name + ".off.gz"));
 }
 
-const Front& front_named(const std::string& name) {
-  static std::map<std::string, Front> cache;
+/// The front under symmetry s of the cube (0 <= s < 48; 0 is the identity): coordinate k of a
+/// point is +-(coordinate perm[k] of the original), signs from the bits of s / 6; triangles are
+/// reversed where the map reverses orientation, so that they still face out.
+Front symmetric_image(const Front& f, int s) {
+  static constexpr int kPerm[6][3] = {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}, {1, 0, 2}, {0, 2, 1}, {2, 1, 0}};
+  const int* perm = kPerm[s % 6];
+  const int signs = s / 6;
+  int flips = s % 6 >= 3 ? 1 : 0;  // the last three permutations are odd
+  for (int k = 0; k < 3; ++k) flips += (signs >> k) & 1;
+  Front g = f;
+  for (auto& p : g.points) {
+    const double c[3] = {p.x, p.y, p.z};
+    double q[3];
+    for (int k = 0; k < 3; ++k) q[k] = (signs >> k) & 1 ? -c[perm[k]] : c[perm[k]];
+    p = {q[0], q[1], q[2]};
+  }
+  if (flips % 2)
+    for (auto& t : g.triangles) std::swap(t.v[1], t.v[2]);
+  return g;
+}
+
+/// The front named and its 48 symmetric images (images[0] is the front as read).
+const std::vector<Front>& fronts_named(const std::string& name) {
+  static std::map<std::string, std::vector<Front>> cache;
   auto it = cache.find(name);
-  if (it == cache.end()) it = cache.emplace(name, load_front(name)).first;
+  if (it == cache.end()) {
+    const Front f = load_front(name);
+    std::vector<Front> images;
+    for (int s = 0; s < 48; ++s) images.push_back(symmetric_image(f, s));
+    it = cache.emplace(name, std::move(images)).first;
+  }
   return it->second;
 }
 
@@ -99,28 +133,31 @@ const Shares& shares_for(const std::string& name, PolicyKind policy, const Front
   return it->second;
 }
 
-void bm_aft(benchmark::State& state, std::string name, PolicyKind policy, int profiled_runs) {
-  const Front* front = nullptr;
+void bm_aft(benchmark::State& state, std::string name, PolicyKind policy, int profiled_runs,
+            bool same) {
+  const std::vector<Front>* images = nullptr;
   const Shares* shares = nullptr;
   try {
-    front = &front_named(name);
-    shares = &shares_for(name, policy, *front, profiled_runs);
+    images = &fronts_named(name);
+    shares = &shares_for(name, policy, images->front(), profiled_runs);
   } catch (const std::exception& e) {
     state.SkipWithError(e.what());
     return;
   }
   const AftOptions options = options_for(policy, false);
   double wall = 0, tets_total = 0, tets = 0, leftover = 0;
+  std::size_t i = 0;
   for (auto _ : state) {
+    const Front& front = (*images)[same ? 0 : i++ % images->size()];
     const auto t0 = std::chrono::steady_clock::now();
-    VolumeResult r = tetfront::mesh_aft(*front, options);
+    VolumeResult r = tetfront::mesh_aft(front, options);
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     benchmark::DoNotOptimize(r.mesh.tets.data());
     tets = double(r.mesh.tets.size());
     leftover = double(r.leftover.triangles.size());
     tets_total += tets;
   }
-  state.counters["faces"] = double(front->triangles.size());
+  state.counters["faces"] = double(images->front().triangles.size());
   state.counters["tets"] = tets;
   state.counters["tets_per_s"] = wall > 0 ? tets_total / wall : 0;
   state.counters["us_per_tet"] = tets_total > 0 ? 1e6 * wall / tets_total : 0;
@@ -148,11 +185,14 @@ int main(int argc, char** argv) {
     const std::string name = "cube_u_m" + std::to_string(m);
     for (const auto& [pname, policy] :
          {std::pair{"exact", PolicyKind::Exact}, std::pair{"failsafe", PolicyKind::Failsafe}}) {
-      benchmark::RegisterBenchmark(("aft/" + std::string(pname) + "/" + name).c_str(), bm_aft,
-                                   name, policy, iterations)
-          ->Iterations(iterations)
-          ->UseRealTime()
-          ->Unit(benchmark::kMillisecond);
+      for (const bool same : {false, true}) {
+        if (same && m > 7) continue;
+        const std::string row = std::string(same ? "aft_same/" : "aft/") + pname + "/" + name;
+        benchmark::RegisterBenchmark(row.c_str(), bm_aft, name, policy, iterations, same)
+            ->Iterations(iterations)
+            ->UseRealTime()
+            ->Unit(benchmark::kMillisecond);
+      }
     }
   }
   benchmark::RunSpecifiedBenchmarks();
