@@ -6,13 +6,15 @@
 // default; m53 and m107 only when TETFRONT_BENCH_LARGE=1 is set in the environment.
 //
 // Each front is read with read_surface (which reads .off.gz) once, outside the timed loop, and
-// turned into its 48 images under the cube's symmetries (axes permuted, signs flipped: exact in
-// floating point, orientation kept). Iteration i meshes image i mod 48: the same problem in
-// another order of steps, so that a small front is not learnt by the branch predictor from one
-// iteration to the next (cube_u_m3, 99 tets in 0.3 ms, then ran some 35% faster per tet after
-// 20 runs of the very same input than the first time; no mesh is made twice in real use). The
-// rows aft_same/<policy>/cube_u_m<M> (m3 and m7) mesh the front as read every time, as the
-// rows did before. The timed loop is one mesh_aft call per iteration, without profiling.
+// turned into as many of its 48 images under the cube's symmetries (axes permuted, signs
+// flipped: exact in floating point, orientation kept) as the row has iterations (m107's one
+// iteration meshes the front as read; 48 copies of it took 250 MB). Iteration i meshes image i:
+// the same problem in another order of steps, so that a small front is not learnt by the
+// branch predictor from one iteration to the next (cube_u_m3, 99 tets in 0.3 ms, then ran some
+// 35% faster per tet after 20 runs of the very same input than the first time; no mesh is made
+// twice in real use). The rows aft_same/<policy>/cube_u_m<M> (m3 and m7) mesh the front as read
+// every time, as the rows did before. The timed loop is one mesh_aft call per iteration, without
+// profiling.
 // Counters:
 //   faces               input front triangles (N_F)
 //   tets                tets of the last timed run
@@ -27,6 +29,7 @@
 #include <benchmark/benchmark.h>
 
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -81,17 +84,16 @@ Front symmetric_image(const Front& f, int s) {
   return g;
 }
 
-/// The front named and its 48 symmetric images (images[0] is the front as read).
-const std::vector<Front>& fronts_named(const std::string& name) {
+/// The front named and its first `count` symmetric images, at most 48 (images[0] is the front
+/// as read); cached by name, grown when a row asks for more.
+const std::vector<Front>& fronts_named(const std::string& name, int count) {
   static std::map<std::string, std::vector<Front>> cache;
   auto it = cache.find(name);
-  if (it == cache.end()) {
-    const Front f = load_front(name);
-    std::vector<Front> images;
-    for (int s = 0; s < 48; ++s) images.push_back(symmetric_image(f, s));
-    it = cache.emplace(name, std::move(images)).first;
-  }
-  return it->second;
+  if (it == cache.end()) it = cache.emplace(name, std::vector<Front>{load_front(name)}).first;
+  std::vector<Front>& images = it->second;
+  for (int s = static_cast<int>(images.size()); s < std::min(count, 48); ++s)
+    images.push_back(symmetric_image(images.front(), s));
+  return images;
 }
 
 AftOptions options_for(PolicyKind policy, bool profile) {
@@ -138,7 +140,7 @@ void bm_aft(benchmark::State& state, std::string name, PolicyKind policy, int pr
   const std::vector<Front>* images = nullptr;
   const Shares* shares = nullptr;
   try {
-    images = &fronts_named(name);
+    images = &fronts_named(name, same ? 1 : profiled_runs);
     shares = &shares_for(name, policy, images->front(), profiled_runs);
   } catch (const std::exception& e) {
     state.SkipWithError(e.what());
