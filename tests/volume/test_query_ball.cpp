@@ -4,14 +4,13 @@
 #include <cmath>
 #include <random>
 
+#include "front_state.hpp"  // dist2
 #include "query_ball.hpp"
 
 namespace tetfront::aft {
 namespace {
 
-double distance(const Point3& p, const Point3& q) {
-  return std::sqrt((p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y) + (p.z - q.z) * (p.z - q.z));
-}
+double distance(const Point3& p, const Point3& q) { return std::sqrt(dist2(p, q)); }
 
 // Every point of ball (c, r) lies in s: the farthest one, on the line through the centres, in
 // double precision (its error far below the 1e-12 growth).

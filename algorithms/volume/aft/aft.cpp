@@ -406,7 +406,8 @@ class Aft {
     // candidate's tet can meet. It replaces the ball about the tet's centre that held both
     // (radius R + keep_off): 20% fewer faces per query on the cube fronts, 5% less time per tet
     // on cube_u_m53 and m107, 5% less AFT time on the corpus (both binaries run side by side).
-    const aft::Sphere query = aft::enclosing_ball(tet.c, o_.search_radius * std::sqrt(tet.r2), P, keep_off);
+    const aft::Sphere query =
+        aft::enclosing_ball(tet.c, o_.search_radius * std::sqrt(tet.r2), P, keep_off);
     const Point3& C = query.c;
     const double reach = query.r;
 
