@@ -1,5 +1,6 @@
-// The face octree returns exactly the faces whose balls meet the query ball (brute force),
-// through insertions and removals.
+// The face octree returns every face whose ball meets the query ball and none beyond the bound
+// its single precision allows (brute force), through insertions and removals; the balls it
+// hands back hold the faces' own.
 
 #include <algorithm>
 #include <cmath>
@@ -38,7 +39,8 @@ TEST_P(FaceOctreeQueries, MatchBruteForce) {
     bool alive;
   };
   std::vector<Face> faces;
-  std::size_t mismatches = 0, collect_mismatches = 0, found = 0;
+  std::size_t mismatches = 0, collect_mismatches = 0, found = 0, bad_items = 0, duplicates = 0;
+  long extra = 0;
   FaceOctree::Hits kept_hits;
   for (int step = 0; step < 20000; ++step) {
     const int op = step < 3000 ? 0 : static_cast<int>(u(rng) * 3);
@@ -88,25 +90,47 @@ TEST_P(FaceOctreeQueries, MatchBruteForce) {
         const double lim = q + faces[i].r;
         if (dx * dx + dy * dy + dz * dz <= lim * lim) want.push_back(static_cast<std::uint32_t>(i));
       }
+      // Every face found: in the bound of a single-precision test, its ball within slack() of
+      // the face's; and no face found twice.
+      const Point3 o = t.origin();
+      double m = std::max({std::fabs(x.x - o.x), std::fabs(x.y - o.y), std::fabs(x.z - o.z), q});
+      for (const Face& f : faces)
+        m = std::max({m, std::fabs(f.c.x - o.x), std::fabs(f.c.y - o.y), std::fabs(f.c.z - o.z), f.r});
+      for (const FaceOctree::Item& e : hits) {
+        const Face& f = faces[e.face];
+        const double dx = f.c.x - x.x, dy = f.c.y - x.y, dz = f.c.z - x.z;
+        const double bound = (q + f.r) * (1 + 0x1p-18) + std::ldexp(m, -18);
+        const Point3 c = e.centre();
+        const double ex = c.x - (f.c.x - o.x), ey = c.y - (f.c.y - o.y), ez = c.z - (f.c.z - o.z);
+        const bool ok = f.alive && std::sqrt(dx * dx + dy * dy + dz * dz) <= bound &&
+                        std::sqrt(ex * ex + ey * ey + ez * ez) <= t.slack() && e.radius >= f.r;
+        bad_items += !ok;
+      }
       std::sort(got.begin(), got.end());
-      mismatches += got != want;
+      duplicates += std::adjacent_find(got.begin(), got.end()) != got.end();
+      extra += got.size() - want.size();
+      mismatches += !std::includes(got.begin(), got.end(), want.begin(), want.end());
       found += want.size();
     }
   }
   std::size_t alive = 0;
   for (const Face& f : faces) alive += f.alive;
   EXPECT_EQ(t.size(), alive);
-  EXPECT_EQ(mismatches, 0u);
+  EXPECT_EQ(mismatches, 0u);  // a face whose ball meets the query's not found
   EXPECT_EQ(collect_mismatches, 0u);
+  EXPECT_EQ(bad_items, 0u);
+  EXPECT_EQ(duplicates, 0u);
   EXPECT_GT(found, 1000u);
+  // The balls that just reach a face's: single precision adds a few faces, not many.
+  EXPECT_LT(extra, static_cast<long>(found / 100));
 }
 
 INSTANTIATE_TEST_SUITE_P(Coarser, FaceOctreeQueries, ::testing::Values(0, 1, 2));
 
-// The single-precision prefilter of a node's scan may pass extra faces but never drop one: balls
-// that touch exactly (distance r + R in exact arithmetic, dyadic coordinates) are found, far from
-// the origin, at small scales, and at scales where the prefilter is off, and faces just beyond
-// touching are not returned.
+// The single-precision test of a node's scan may pass extra faces but never drop one: balls that
+// touch exactly (distance r + R in exact arithmetic, dyadic coordinates) are found, far from the
+// origin, at small scales, and at scales where the test is off (every face of a node visited is
+// returned); where it is on, faces beyond its bound (see collect()) are not returned.
 struct Placement {
   double offset, scale;
 };
@@ -140,20 +164,29 @@ TEST_P(FaceOctreeTouching, ExactContactIsKept) {
     t.collect(x, q, f == 0 ? 1 : 0, hits);
     collected += std::any_of(hits.begin(), hits.end(), [&](const FaceOctree::Item& e) { return e.face == f; });
     touching += found;
-    // Just beyond contact: the query radius one part in 2^30 short.
+    // Beyond the bound: the query radius short by (r + R) 2^-17 + 2^-17 M, with M at most
+    // 520 scale (centres within 512 scale of the root cell's centre, queries within 8 scale).
     bool found_short = false;
-    t.query(x, q - (q + radius[f]) * 0x1p-30, [&](std::uint32_t g) { found_short = found_short || g == f; });
+    const double m = 520 * scale;
+    t.query(x, q - (q + radius[f]) * 0x1p-17 - m * 0x1p-17,
+            [&](std::uint32_t g) { found_short = found_short || g == f; });
     beyond += found_short;
   }
   EXPECT_EQ(touching, 2000u);
   EXPECT_EQ(collected, 2000u);
-  EXPECT_EQ(beyond, 0u);
+  // M = 520 scale below 1e-12: the test is off and the nodes' faces all come back.
+  if (520 * scale >= 1e-12) {
+    EXPECT_EQ(beyond, 0u);
+  } else {
+    EXPECT_GT(beyond, 1000u);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Placements, FaceOctreeTouching,
                          ::testing::Values(Placement{0, 0x1p-10}, Placement{0x1p20, 0x1p-10},
                                            Placement{-0x1p30, 1.0}, Placement{0, 0x1p-40},
-                                           Placement{0x1p52, 0x1p10}));
+                                           Placement{0x1p52, 0x1p10}, Placement{0x1p16, 0x1p-30},
+                                           Placement{0, 0x1p-60}));
 
 }  // namespace
 }  // namespace tetfront

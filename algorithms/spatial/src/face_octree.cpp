@@ -12,7 +12,8 @@
 namespace tetfront {
 
 FaceOctree::FaceOctree(const Point3& lo, double H, int max_level, int coarser)
-    : lo_(lo), H_(H), max_level_(max_level), coarser_(std::max(0, coarser)),
+    : lo_(lo), H_(H), origin_{lo.x + H / 2, lo.y + H / 2, lo.z + H / 2}, max_level_(max_level),
+      coarser_(std::max(0, coarser)),
       radius_bound_(std::ldexp(1.0, -coarser_)) {
   nodes_.emplace_back();
 }
@@ -47,40 +48,29 @@ FaceOctree::Lanes FaceOctree::empty_lanes() {
   return l;
 }
 
-void FaceOctree::set_lane(Node& node, std::size_t slot) {
-  const Item& e = node.faces[slot];
-  Lanes& l = node.lanes[slot / 4];
-  const std::size_t k = slot % 4;
-  l.x[k] = static_cast<float>(e.centre.x);
-  l.y[k] = static_cast<float>(e.centre.y);
-  l.z[k] = static_cast<float>(e.centre.z);
-  l.r[k] = round_up(e.radius * kLaneGrowth);
-}
-
-void FaceOctree::clear_lane(Node& node, std::size_t slot) {
-  Lanes& l = node.lanes[slot / 4];
-  const std::size_t k = slot % 4;
-  l.x[k] = l.y[k] = l.z[k] = NAN;
-  l.r[k] = 0;
-}
-
-// Why the single-precision test never drops a face the exact one keeps, for d = |c - x| <=
-// r + R in exact arithmetic. Let M bound |coordinate| of c and x and r, R (centres and radii
-// inserted are tracked in max_abs_). Rounding c and x to float moves each difference by at most
+// Why the single-precision test never drops a face whose ball meets the query's, d = |c - x| <=
+// r + R in exact arithmetic. Coordinates are taken relative to origin_ (in double precision: an
+// error of 2^-53 of the result, which the margins below cover many times over). Let M bound
+// |coordinate| of c and x and r, R (centres and radii inserted are tracked in max_abs_).
+// Rounding c and x to float moves each difference by at most
 // 2^-24 2M, so the float differences' norm is at most d + 2^-23 sqrt(3) M, and the float sum of
 // squares exceeds that norm squared by a factor below 1 + 2^-21. The radii are rounded up from
 // R (1 + 2^-20) and (r + delta)(1 + 2^-20) with delta = 2^-20 M > 2^-23 sqrt(3) M, and their
 // float sum and square lose less than a factor 1 - 2^-22, so the float limit squared is at
 // least (r + R + delta)^2 (1 + 2^-21): the face passes. With M in [1e-12, 1e15] no square
 // overflows or leaves the normal range (delta^2 >= 1e-36); outside it the test is skipped.
+// The other way, for the bound on a face returned: the float test passing means
+// fl(|c_f - x_f|^2) <= fl(lim^2) with lim <= (r + R + 2^-20 M)(1 + 2^-19); the float distance is
+// within a factor 1 - 2^-21 of |c_f - x_f| >= d - 2^-22 M, so d <= (r + R)(1 + 2^-18) + 2^-18 M.
 FaceOctree::Coarse FaceOctree::prefilter(const Point3& x, double r) const {
-  const double m = std::max({max_abs_, std::fabs(x.x), std::fabs(x.y), std::fabs(x.z), std::fabs(r)});
+  const Point3 d{x.x - origin_.x, x.y - origin_.y, x.z - origin_.z};
+  const double m = std::max({max_abs_, std::fabs(d.x), std::fabs(d.y), std::fabs(d.z), std::fabs(r)});
   Coarse q;
   if (!(m >= 1e-12 && m <= 1e15)) return q;  // also NaN
   q.on = true;
-  q.x = static_cast<float>(x.x);
-  q.y = static_cast<float>(x.y);
-  q.z = static_cast<float>(x.z);
+  q.x = static_cast<float>(d.x);
+  q.y = static_cast<float>(d.y);
+  q.z = static_cast<float>(d.z);
   q.r = round_up((r + std::ldexp(m, -20)) * kLaneGrowth);
   return q;
 }
@@ -114,19 +104,20 @@ void FaceOctree::collect_node(std::uint32_t n, const Point3& lo, double size, co
   if (nf != 0) {
     if (out.items.size() < out.size + nf) out.items.resize(std::max(out.size + nf, 2 * out.items.size()));
     Item* dst = out.items.data();
-    const Item* faces = node.faces.data();
+    const Ids* ids = node.faces.data();
+    const Lanes* lanes = node.lanes.data();
     std::size_t k = out.size;
     auto keep = [&](std::size_t i) {
-      dst[k] = faces[i];
-      k += static_cast<std::size_t>(meets(faces[i], x, r) & (faces[i].face != except));
+      const Lanes& l = lanes[i / 4];
+      const std::size_t j = i % 4;
+      dst[k] = {l.x[j], l.y[j], l.z[j], l.r[j], ids[i].face, ids[i].v};
+      k += static_cast<std::size_t>(ids[i].face != except);
     };
     if (!q.on) {
       for (std::size_t i = 0; i < nf; ++i) keep(i);
     } else {
-      // The slots that pass the single-precision test (a quarter of the instructions and a
-      // third of the memory of the exact one), compacted a chunk of lanes at a time, then
-      // tested exactly in slot order: the faces kept and their order are those of the exact
-      // test alone. Empty lanes (past nf) have NaN centres and fail.
+      // The slots that pass the single-precision test, compacted a chunk of lanes at a time,
+      // then copied out in slot order. Empty lanes (past nf) have NaN centres and fail.
       const F4 qx = F4{} + q.x, qy = F4{} + q.y, qz = F4{} + q.z, qr = F4{} + q.r;
       constexpr std::size_t kChunk = 16;
       std::uint32_t pass[4 * kChunk];
@@ -135,7 +126,7 @@ void FaceOctree::collect_node(std::uint32_t n, const Point3& lo, double size, co
         const std::size_t b1 = std::min(groups, b0 + kChunk);
         std::size_t c = 0;
         for (std::size_t b = b0; b < b1; ++b) {
-          const Lanes& l = node.lanes[b];
+          const Lanes& l = lanes[b];
           const F4 dx = l.x - qx, dy = l.y - qy, dz = l.z - qz, lim = qr + l.r;
           const I4 in = dx * dx + dy * dy + dz * dz <= lim * lim;
           const std::uint32_t base = static_cast<std::uint32_t>(4 * b);
@@ -192,40 +183,44 @@ void FaceOctree::collect_node(std::uint32_t n, const Point3& lo, double size, co
   }
 }
 
-std::uint32_t FaceOctree::walk(const Point3& centre, int level, int delta, bool create) {
+void FaceOctree::insert(std::uint32_t face, const Point3& centre, double radius,
+                        const std::array<std::uint32_t, 3>& vertices) {
+  if (face >= where_.size()) where_.resize(face + 1);
+  const int level = std::max(0, level_of(radius) - coarser_);
+  // Down from the root to the cell of the centre at that level, counting the face on the way
+  // and making the nodes missing.
   std::uint32_t n = 0;
   Point3 lo = lo_;
   double size = H_;
   for (int l = 0; l < level; ++l) {
     const double half = size / 2;
     const int i = child_index(centre, lo, half);
-    if (create && nodes_[n].child[i] == kNone) {
-      nodes_[n].child[i] = static_cast<std::uint32_t>(nodes_.size());
+    if (nodes_[n].child[i] == kNone) {
+      const std::uint32_t c = static_cast<std::uint32_t>(nodes_.size());
       nodes_.emplace_back();  // may move the nodes: hold indices only
+      nodes_[c].parent = n;
+      nodes_[c].index = static_cast<std::uint32_t>(i);
+      nodes_[n].child[i] = c;
     }
-    nodes_[n].below[i] = static_cast<std::uint32_t>(static_cast<int>(nodes_[n].below[i]) + delta);
+    ++nodes_[n].below[i];
     n = nodes_[n].child[i];
     lo = {lo.x + (i & 1 ? half : 0), lo.y + (i & 2 ? half : 0), lo.z + (i & 4 ? half : 0)};
     size = half;
   }
-  return n;
-}
-
-void FaceOctree::insert(std::uint32_t face, const Point3& centre, double radius,
-                        const std::array<std::uint32_t, 3>& vertices) {
-  if (face >= where_.size()) where_.resize(face + 1);
-  const int level = std::max(0, level_of(radius) - coarser_);
-  const std::uint32_t n = walk(centre, level, +1, true);
   Entry& e = where_[face];
   e.node = n;
-  e.slot = static_cast<std::uint32_t>(nodes_[n].faces.size());
-  e.level = static_cast<std::uint32_t>(level);
   Node& node = nodes_[n];
-  node.faces.push_back({centre, radius, face, vertices});
+  e.slot = static_cast<std::uint32_t>(node.faces.size());
+  node.faces.push_back({face, vertices});
   if (e.slot % 4 == 0) node.lanes.push_back(empty_lanes());
-  set_lane(node, e.slot);
-  max_abs_ = std::max({max_abs_, std::fabs(centre.x), std::fabs(centre.y), std::fabs(centre.z),
-                       std::fabs(radius)});
+  const Point3 d{centre.x - origin_.x, centre.y - origin_.y, centre.z - origin_.z};
+  Lanes& l = node.lanes[e.slot / 4];
+  const std::size_t k = e.slot % 4;
+  l.x[k] = static_cast<float>(d.x);
+  l.y[k] = static_cast<float>(d.y);
+  l.z[k] = static_cast<float>(d.z);
+  l.r[k] = round_up(radius * kLaneGrowth);
+  max_abs_ = std::max({max_abs_, std::fabs(d.x), std::fabs(d.y), std::fabs(d.z), std::fabs(radius)});
   ++size_;
 }
 
@@ -233,17 +228,26 @@ void FaceOctree::remove(std::uint32_t face) {
   Entry& e = where_[face];
   Node& node = nodes_[e.node];
   auto& list = node.faces;
-  const Point3 centre = list[e.slot].centre;
-  list[e.slot] = list.back();
+  // The last face moves into the slot, its lane with it; the last lane is emptied.
+  const std::size_t last = list.size() - 1;
+  Lanes& to = node.lanes[e.slot / 4];
+  Lanes& from = node.lanes[last / 4];
+  const std::size_t i = e.slot % 4, j = last % 4;
+  to.x[i] = from.x[j];
+  to.y[i] = from.y[j];
+  to.z[i] = from.z[j];
+  to.r[i] = from.r[j];
+  list[e.slot] = list[last];
   where_[list[e.slot].face].slot = e.slot;
   list.pop_back();
-  if (e.slot < list.size()) set_lane(node, e.slot);
-  if (list.size() % 4 == 0) {
+  if (last % 4 == 0) {
     node.lanes.pop_back();
   } else {
-    clear_lane(node, list.size());
+    from.x[j] = from.y[j] = from.z[j] = NAN;
+    from.r[j] = 0;
   }
-  walk(centre, static_cast<int>(e.level), -1, false);
+  // Up to the root, uncounting the face.
+  for (std::uint32_t n = e.node; n != 0; n = nodes_[n].parent) --nodes_[nodes_[n].parent].below[nodes_[n].index];
   e.node = kNone;
   --size_;
 }

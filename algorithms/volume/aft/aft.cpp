@@ -534,13 +534,24 @@ class Aft {
     TetrahedronConflicts<Policy> tet;  ///< the tet (a, c, b, d), its face planes set up
     Point3 centre, lo, hi;
     double radius;
+    Point3 rel;    ///< the centre relative to the octree's origin (its Items' frame)
+    double reach;  ///< radius, grown to cover the roundings of balls_meet() and the octree's
   };
   Probe probe(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
               const Point3& pd, bool box_filter = true) const {
     const Point3 &pa = points_[a], &pb = points_[b], &pc = points_[c];
     const Ball s = ball(pa, pb, pc, pd);
-    Probe t{{vertex(a, pa), vertex(c, pc), vertex(b, pb), vertex(d, pd)}, s.c,
-            {-INFINITY, -INFINITY, -INFINITY}, {INFINITY, INFINITY, INFINITY}, std::sqrt(s.r2)};
+    const Point3& o = front_.octree().origin();
+    const double radius = std::sqrt(s.r2);
+    // The ball holds the tet up to roundings of 2^-50 of its radius; the octree's single
+    // precision centres are within slack() of the faces' (relative to o).
+    Probe t{{vertex(a, pa), vertex(c, pc), vertex(b, pb), vertex(d, pd)},
+            s.c,
+            {-INFINITY, -INFINITY, -INFINITY},
+            {INFINITY, INFINITY, INFINITY},
+            radius,
+            {s.c.x - o.x, s.c.y - o.y, s.c.z - o.z},
+            radius * (1 + 0x1p-40) + front_.octree().slack()};
     if (box_filter) {
       t.lo = {std::min({pa.x, pb.x, pc.x, pd.x}), std::min({pa.y, pb.y, pc.y, pd.y}),
               std::min({pa.z, pb.z, pc.z, pd.z})};
@@ -553,9 +564,11 @@ class Aft {
   bool conflicts(const Probe& t, const FaceOctree::Item& g) {
     return balls_meet(t, g) && boxes_and_tet_meet(t, g);
   }
+  /// Never false when the tet and the face meet: the tet's ball and the face's, grown by the
+  /// roundings (Probe::reach) and by a relative 2^-40 for this test's own.
   static bool balls_meet(const Probe& t, const FaceOctree::Item& g) {
-    const double lim = t.radius + g.radius;
-    return !(dist2(t.centre, g.centre) > lim * lim);
+    const double lim = (t.reach + g.radius) * (1 + 0x1p-40);
+    return !(dist2(t.rel, g.centre()) > lim * lim);
   }
   /// conflicts() after the balls' test.
   bool boxes_and_tet_meet(const Probe& t, const FaceOctree::Item& g) {
