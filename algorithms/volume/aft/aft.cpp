@@ -723,13 +723,19 @@ class Aft {
       }
       return VertexId(renum[v]);
     };
+    // The live tets are renumbered in place and handed over (result() is the method's last
+    // step): on cube_u_m107 a second array of 5 MB cost more in first-touch page faults than
+    // the renumbering itself.
     VolumeResult r;
+    std::size_t k = 0;
     for (std::size_t t = 0; t < mesh_.tets.size(); ++t) {
       if (!tets_alive_[t]) continue;
-      const auto& T = mesh_.tets[t];
-      r.mesh.tets.push_back({use(T[0].value), use(T[1].value), use(T[2].value), use(T[3].value)});
-      r.mesh.region.push_back(1);
+      const auto T = mesh_.tets[t];
+      mesh_.tets[k++] = {use(T[0].value), use(T[1].value), use(T[2].value), use(T[3].value)};
     }
+    mesh_.tets.resize(k);
+    r.mesh.tets = std::move(mesh_.tets);
+    r.mesh.region.assign(k, 1);
     std::unordered_set<FaceKey, FaceKeyHash> left;
     front_.for_each_live([&](std::uint32_t g) {
       const aft::FaceRec& f = front_.face(g);
@@ -737,6 +743,7 @@ class Aft {
       r.leftover.triangles.push_back({{use(f.v[0]), use(f.v[1]), use(f.v[2])}, front_.label(g)});
     });
     // The input faces the tets took are the mesh's boundary, with their labels.
+    r.mesh.boundary.reserve(input_boundary_.size());
     for (const auto& [key, label] : input_boundary_)
       if (!left.count(face_key(key)))
         r.mesh.boundary.push_back({{VertexId(key[0]), VertexId(key[1]), VertexId(key[2])}, label});

@@ -48,20 +48,33 @@ std::optional<StarApex> star_apex(const FrontState& front, const std::vector<Poi
   std::sort(verts.begin(), verts.end());
   verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
   // The worst quality of the cones from x over the faces not on `apex`, each relative to its
-  // face's threshold scale.
-  auto worst = [&](const Point3& x, std::uint32_t apex) {
+  // face's threshold scale; or, once it is known to be <= bound, any value <= bound (the
+  // searches below only ask whether a point beats the best so far). The cone that last ended
+  // an evaluation early is tried first. A point that beats the bound gets its exact worst, so
+  // the apex, the new point and their qualities are those of the full evaluation.
+  std::size_t first = 0;
+  auto worst = [&](const Point3& x, std::uint32_t apex, double bound) {
     double w = INFINITY;
-    for (std::size_t i = 0; i < faces.size(); ++i) {
+    const std::size_t n = faces.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t i = first + k < n ? first + k : first + k - n;
       const auto& f = faces[i];
       if (f[0] == apex || f[1] == apex || f[2] == apex) continue;
-      w = std::min(w, quality(points[f[0]], points[f[2]], points[f[1]], x) / scales[i]);
+      const double q = quality(points[f[0]], points[f[2]], points[f[1]], x) / scales[i];
+      if (q < w) {
+        w = q;
+        if (w <= bound) {
+          first = i;
+          return w;
+        }
+      }
     }
     return w;
   };
   std::uint32_t best_apex = FrontState::kNone;
   double best = -INFINITY;
   for (std::uint32_t v : verts) {
-    const double w = worst(points[v], v);
+    const double w = worst(points[v], v, best);
     if (w > best) best = w, best_apex = v;
   }
   // A new point: pattern search from the centroid of the piece's vertices.
@@ -71,9 +84,9 @@ std::optional<StarApex> star_apex(const FrontState& front, const std::vector<Poi
   double step = 0;
   for (std::uint32_t v : verts) step = std::max(step, std::sqrt(dist2(x, points[v])));
   step *= 0.25;
-  double wx = worst(x, FrontState::kNone);
+  double wx = worst(x, FrontState::kNone, -INFINITY);
   x = pattern_search(x, wx, step, 1e-4 * rho, 200,
-                     [&](const Point3& y, double) { return worst(y, FrontState::kNone); },
+                     [&](const Point3& y, double bound) { return worst(y, FrontState::kNone, bound); },
                      [](const Point3&, double, double, std::vector<Point3>&) {});
   // Prefer an existing vertex unless the new point is clearly better.
   const bool use_new = wx * new_point_weight > best;
