@@ -3,6 +3,7 @@ add_executable(volume_tests test_aft.cpp
   test_background_size.cpp
   test_vertex_faces.cpp
   test_query_ball.cpp
+  test_stars.cpp
   test_cgal_mesh3.cpp
   test_delaunay.cpp
   test_delaunay_mesh.cpp
