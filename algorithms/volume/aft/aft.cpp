@@ -534,24 +534,20 @@ class Aft {
     TetrahedronConflicts<Policy> tet;  ///< the tet (a, c, b, d), its face planes set up
     Point3 centre, lo, hi;
     double radius;
-    Point3 rel;    ///< the centre relative to the octree's origin (its Items' frame)
-    double reach;  ///< radius, grown to cover the roundings of balls_meet() and the octree's
+    Point3 rel{};      ///< the centre relative to the octree's origin (its Items' frame)
+    double reach = 0;  ///< radius, grown to cover the roundings of balls_meet() and the octree's
   };
   Probe probe(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
               const Point3& pd, bool box_filter = true) const {
     const Point3 &pa = points_[a], &pb = points_[b], &pc = points_[c];
     const Ball s = ball(pa, pb, pc, pd);
-    const Point3& o = front_.octree().origin();
-    const double radius = std::sqrt(s.r2);
+    Probe t{{vertex(a, pa), vertex(c, pc), vertex(b, pb), vertex(d, pd)}, s.c,
+            {-INFINITY, -INFINITY, -INFINITY}, {INFINITY, INFINITY, INFINITY}, std::sqrt(s.r2)};
     // The ball holds the tet up to roundings of 2^-50 of its radius; the octree's single
-    // precision centres are within slack() of the faces' (relative to o).
-    Probe t{{vertex(a, pa), vertex(c, pc), vertex(b, pb), vertex(d, pd)},
-            s.c,
-            {-INFINITY, -INFINITY, -INFINITY},
-            {INFINITY, INFINITY, INFINITY},
-            radius,
-            {s.c.x - o.x, s.c.y - o.y, s.c.z - o.z},
-            radius * (1 + 0x1p-40) + front_.octree().slack()};
+    // precision centres are within slack() of the faces' (relative to its origin o).
+    const Point3& o = front_.octree().origin();
+    t.rel = {s.c.x - o.x, s.c.y - o.y, s.c.z - o.z};
+    t.reach = t.radius * (1 + 0x1p-40) + front_.octree().slack();
     if (box_filter) {
       t.lo = {std::min({pa.x, pb.x, pc.x, pd.x}), std::min({pa.y, pb.y, pc.y, pd.y}),
               std::min({pa.z, pb.z, pc.z, pd.z})};
@@ -724,8 +720,7 @@ class Aft {
       return VertexId(renum[v]);
     };
     // The live tets are renumbered in place and handed over (result() is the method's last
-    // step): on cube_u_m107 a second array of 5 MB cost more in first-touch page faults than
-    // the renumbering itself.
+    // step): a second array (5 MB on cube_u_m107) would cost its first-touch page faults.
     VolumeResult r;
     std::size_t k = 0;
     for (std::size_t t = 0; t < mesh_.tets.size(); ++t) {
